@@ -1,0 +1,10 @@
+//! DualRotorCasing: rub-impact dynamics of a dual-rotor aero-engine with its casing.
+//!
+//! Layers, each using only those below it: [`analysis`] (modal, Campbell, unbalance
+//! response) -> [`model`] (geometry file, DOF numbering, assembly) -> [`fe`] (element matrices).
+
+#![deny(unsafe_op_in_unsafe_fn)]
+
+pub mod analysis;
+pub mod fe;
+pub mod model;

@@ -1,0 +1,10 @@
+//! The assembled dual-rotor-casing model: geometry file, DOF numbering, global matrices.
+
+pub mod assembly;
+pub mod geometry;
+pub mod layout;
+pub mod samples;
+
+pub use assembly::{Model, ModelError, ModelOptions};
+pub use geometry::{CasingModel, Geometry, GeometryError, Structure, TorsionBc};
+pub use layout::{Dof, Layout};
