@@ -183,6 +183,7 @@ impl Model {
                         reason: format!("drive-clamped torsion needs `{s}.drive_node`"),
                     });
                 }
+            }
         }
 
         // Node numbering.

@@ -526,14 +526,14 @@ impl Geometry {
             if let [Some(za), Some(zb)] = z
                 && (za - zb).abs() > 1e-6
             {
-                    return Err(invalid(
-                        f("b.node"),
-                        b.b.node.unwrap(),
-                        format!(
-                            "is at z = {zb} m but end a is at z = {za} m; a bearing joins nodes in one plane"
-                        ),
-                    ));
-                }
+                return Err(invalid(
+                    f("b.node"),
+                    b.b.node.unwrap(),
+                    format!(
+                        "is at z = {zb} m but end a is at z = {za} m; a bearing joins nodes in one plane"
+                    ),
+                ));
+            }
             positive(&f("kxx_N_per_m"), b.kxx_N_per_m)?;
             positive(&f("kyy_N_per_m"), b.kyy_N_per_m)?;
             finite(&f("kxy_N_per_m"), b.kxy_N_per_m)?;

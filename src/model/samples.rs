@@ -99,7 +99,10 @@ pub fn bearing_to_ground(node: usize, kxx: f64, kyy: f64) -> BearingSpec {
 /// 0.5 m (m 32.59 kg, Ip 0.3296, Id 0.1781) and 1.0 m (51.52 kg, 0.805, 0.4235); bearings of
 /// 1 MN/m at both ends. `elements` must be a multiple of 3 (the discs sit on nodes).
 pub fn friswell_5_9_1(elements: usize, kxx: f64, kyy: f64) -> Geometry {
-    assert!(elements.is_multiple_of(3), "elements must be a multiple of 3");
+    assert!(
+        elements.is_multiple_of(3),
+        "elements must be a multiple of 3"
+    );
     let mut g = single_rotor(
         211e9,
         81.2e9,
