@@ -1,1 +1,5 @@
+//! Linear analyses of an assembled model: modes, Campbell diagrams, unbalance response.
+
+pub mod campbell;
 pub mod modal;
+pub mod response;
