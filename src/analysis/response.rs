@@ -78,6 +78,11 @@ pub fn harmonic_response(
     f: &[c64],
 ) -> Result<Vec<c64>, ResponseError> {
     let n = model.n();
+    if f.iter().all(|v| *v == c64::new(0.0, 0.0)) {
+        // No forcing (a spool at rest or without unbalance): no response, and no solve that
+        // could meet a rigid-body mode at zero frequency.
+        return Ok(vec![c64::new(0.0, 0.0); n]);
+    }
     let d = model.damping_gyroscopic(speeds.lp, speeds.hp);
     let z = Mat::from_fn(n, n, |i, j| {
         c64::new(
