@@ -174,6 +174,18 @@ fn error_table(
         .collect()
 }
 
+/// The table in scientific notation, one row per mesh.
+fn fmt_table(table: &[Vec<f64>]) -> String {
+    table
+        .iter()
+        .map(|row| {
+            let cells: Vec<String> = row.iter().map(|x| format!("{x:.2e}")).collect();
+            format!("[{}]", cells.join(", "))
+        })
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
 /// Check a mesh-refinement table: errors fall with every halving of the element length
 /// until they reach the eigen-solver floor, and the finest mesh is within `tol`.
 fn check_convergence(label: &str, meshes: &[usize], table: &[Vec<f64>], tol: f64) {
@@ -380,7 +392,10 @@ fn euler_bernoulli_beam_frequencies_converge_to_closed_form() {
     let free = eb_free_free(&p, 4);
     for (support, exact) in [(Support::PinnedPinned, pinned), (Support::FreeFree, free)] {
         let table = error_table(el_of_n, &MESHES, false, support, &exact);
-        eprintln!("EB {support:?}: relative errors per mesh {MESHES:?}: {table:e?}");
+        eprintln!(
+            "EB {support:?}: relative errors per mesh {MESHES:?}: {}",
+            fmt_table(&table)
+        );
         check_convergence(&format!("EB {support:?}"), &MESHES, &table, TOL_40);
     }
 }
@@ -410,7 +425,10 @@ fn timoshenko_beam_frequencies_converge_to_closed_form() {
             assert!(rel(*t, *e) > 0.025, "{support:?}: Timoshenko {t} vs EB {e}");
         }
         let table = error_table(el_of_n, &MESHES, true, support, &exact);
-        eprintln!("Timoshenko {support:?}: relative errors per mesh {MESHES:?}: {table:e?}");
+        eprintln!(
+            "Timoshenko {support:?}: relative errors per mesh {MESHES:?}: {}",
+            fmt_table(&table)
+        );
         check_convergence(&format!("Timoshenko {support:?}"), &MESHES, &table, TOL_40);
         // The FE answer on the finest mesh is far from Euler-Bernoulli.
         let fine = fe_frequencies(&el_of_n(40), 40, true, support, 4);
@@ -685,4 +703,33 @@ fn cowper_kappa_matches_the_published_formula() {
     let el = BeamElement::new(0.1, Section { od: 0.1, id: 0.04 }, steel());
     let nu = 211e9 / (2.0 * 81.2e9) - 1.0;
     assert!(rel(el.kappa, cowper_kappa_hollow(nu, 0.4)) < 1e-14);
+}
+
+#[test]
+fn scratch_print() {
+    for ld in [6.0, 8.0, 10.0] {
+        let d = 0.1;
+        let length = ld * d;
+        let el_of_n = |n: usize| BeamElement::new(length / n as f64, solid(d), steel());
+        let p = props(&el_of_n(1), 1);
+        let pinned: Vec<f64> = (1..=4).map(|n| timoshenko_pinned_pinned(&p, n)).collect();
+        let free = timoshenko_free_free(&p, 4);
+        let pe: Vec<f64> = (1..=4).map(|n| eb_pinned_pinned(&p, n)).collect();
+        let fe_ = eb_free_free(&p, 4);
+        let m = [5, 10, 20, 40, 80, 160];
+        for (s, ex, eb) in [
+            (Support::PinnedPinned, pinned, pe),
+            (Support::FreeFree, free, fe_),
+        ] {
+            let t = error_table(el_of_n, &m, true, s, &ex);
+            let diff: Vec<f64> = ex.iter().zip(&eb).map(|(a, b)| rel(*a, *b)).collect();
+            eprintln!("L/d {ld} {s:?} T-EB {:?}\n  {}", diff, fmt_table(&t));
+            let f20 = fe_frequencies(&el_of_n(20), 20, true, s, 4);
+            let f40 = fe_frequencies(&el_of_n(40), 40, true, s, 4);
+            let rich: Vec<f64> = (0..4)
+                .map(|i| rel((4.0 * f40[i] - f20[i]) / 3.0, ex[i]))
+                .collect();
+            eprintln!("  richardson {:?}", rich);
+        }
+    }
 }

@@ -12,8 +12,9 @@
 //! - *structure*: LP, HP or casing, whichever holds most of that energy;
 //! - *whirl*: with `x = Re(phi e^{i omega t})`, the orbit of a node turns about +z when
 //!   `Im(conj(phi_ux) phi_uy) < 0`. Summed over the dominant structure's nodes, the whirl is
-//!   forward when it turns the way that structure's rotor spins (the LP rotor for casing modes;
-//!   at zero speed the spin direction is taken from the speed ratio's sign). Degenerate pairs
+//!   forward when it turns the way the LP rotor spins (+z at zero speed), as is usual for
+//!   dual-rotor engines: in counter-rotation a mode whirling with the HP spool is backward, and
+//!   it is the HP unbalance that excites it. Degenerate pairs
 //!   (isotropic systems at rest) are rotated within their eigenspace into the two circular
 //!   whirls, so each pair is one forward and one backward mode.
 
@@ -339,14 +340,9 @@ impl Partition {
         (by_structure.map(|e| e / total), torsion / total)
     }
 
-    /// Sign (+1 or -1) of the spin direction that defines forward whirl for structure `s`.
-    fn spin_sign(s: Structure, speeds: Speeds) -> f64 {
-        let spin = match s {
-            Structure::Hp if speeds.hp != 0.0 => speeds.hp,
-            Structure::Hp if speeds.lp != 0.0 => speeds.hp.signum() * speeds.lp.signum(),
-            _ => speeds.lp,
-        };
-        if spin < 0.0 { -1.0 } else { 1.0 }
+    /// Sign (+1 or -1) of the spin direction that defines forward whirl: the LP rotor's.
+    fn spin_sign(speeds: Speeds) -> f64 {
+        if speeds.lp < 0.0 { -1.0 } else { 1.0 }
     }
 
     /// sum over nodes of `s` of Im(conj(a_ux) b_uy) for shapes a, b (a Hermitian form).
@@ -421,8 +417,7 @@ impl Partition {
         let whirl = match mode_type {
             ModeType::Torsional => Whirl::None,
             ModeType::Lateral => {
-                let w = self.whirl_form(structure, &shape, &shape).re
-                    * Self::spin_sign(structure, speeds);
+                let w = self.whirl_form(structure, &shape, &shape).re * Self::spin_sign(speeds);
                 if w < 0.0 {
                     Whirl::Forward
                 } else {

@@ -1,0 +1,3 @@
+#[path = "elements.rs"]
+#[allow(dead_code)]
+mod el;
