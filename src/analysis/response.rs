@@ -155,26 +155,36 @@ const SAMPLES_PER_REV: usize = 720;
 /// Peak radius of `Re(a1 e^{i w1 t} + a2 e^{i w2 t})` for complex 2-vectors a1 = (x1, y1) and
 /// a2 = (x2, y2), sampled over many periods of the slower nonzero frequency.
 pub fn peak_radius(w1: f64, a1: [c64; 2], w2: f64, a2: [c64; 2]) -> f64 {
+    peak_radii(w1, w2, &[(a1, a2)])[0]
+}
+
+/// [`peak_radius`] for many amplitude pairs at the same two frequencies (one time grid).
+pub fn peak_radii(w1: f64, w2: f64, pairs: &[([c64; 2], [c64; 2])]) -> Vec<f64> {
     let base = [w1, w2]
         .into_iter()
         .filter(|w| *w > 0.0)
         .fold(f64::INFINITY, f64::min);
     if !base.is_finite() {
         // Both static (zero speed): the response is the constant real part.
-        return ((a1[0].re + a2[0].re).powi(2) + (a1[1].re + a2[1].re).powi(2)).sqrt();
+        return pairs
+            .iter()
+            .map(|(a1, a2)| (a1[0].re + a2[0].re).hypot(a1[1].re + a2[1].re))
+            .collect();
     }
     let ratio = w1.max(w2) / base;
     let per_rev = SAMPLES_PER_REV * ratio.ceil().max(1.0) as usize;
     let total = REVOLUTIONS * per_rev;
     let dt = 2.0 * std::f64::consts::PI / base / per_rev as f64;
-    let mut peak: f64 = 0.0;
+    let mut peak = vec![0.0_f64; pairs.len()];
     for k in 0..total {
         let t = k as f64 * dt;
         let e1 = c64::new(0.0, w1 * t).exp();
         let e2 = c64::new(0.0, w2 * t).exp();
-        let x = (a1[0] * e1 + a2[0] * e2).re;
-        let y = (a1[1] * e1 + a2[1] * e2).re;
-        peak = peak.max(x.hypot(y));
+        for ((a1, a2), p) in pairs.iter().zip(peak.iter_mut()) {
+            let x = (a1[0] * e1 + a2[0] * e2).re;
+            let y = (a1[1] * e1 + a2[1] * e2).re;
+            *p = p.max(x.hypot(y));
+        }
     }
     peak
 }
@@ -193,18 +203,24 @@ impl UnbalanceResponse {
     /// Peak whirl radius of every node of every structure.
     pub fn node_amplitudes(&self, model: &Model) -> Vec<NodeAmplitude> {
         let mut rows = Vec::new();
+        let mut pairs = Vec::new();
         for l in &model.layout.structures {
             for (node, &z) in l.node_z.iter().enumerate() {
-                let a1 = self.pair(model, l.structure, node, &self.lp);
-                let a2 = self.pair(model, l.structure, node, &self.hp);
-                let amplitude = peak_radius(self.lp.omega, a1, self.hp.omega, a2);
+                pairs.push((
+                    self.pair(model, l.structure, node, &self.lp),
+                    self.pair(model, l.structure, node, &self.hp),
+                ));
                 rows.push(NodeAmplitude {
                     structure: l.structure,
                     node: node + 1,
                     z,
-                    amplitude,
+                    amplitude: 0.0,
                 });
             }
+        }
+        let peaks = peak_radii(self.lp.omega, self.hp.omega, &pairs);
+        for (r, p) in rows.iter_mut().zip(peaks) {
+            r.amplitude = p;
         }
         rows
     }

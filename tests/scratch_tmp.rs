@@ -1,3 +1,0 @@
-#[path = "elements.rs"]
-#[allow(dead_code)]
-mod el;
