@@ -6,5 +6,6 @@
 #![deny(unsafe_op_in_unsafe_fn)]
 
 pub mod analysis;
+pub mod contact;
 pub mod fe;
 pub mod model;
