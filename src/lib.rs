@@ -9,3 +9,5 @@ pub mod analysis;
 pub mod contact;
 pub mod fe;
 pub mod model;
+pub mod sim;
+pub mod solver;

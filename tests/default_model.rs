@@ -18,19 +18,27 @@ fn first_six_frequencies_match_table1_within_3_percent() {
     let model = Model::default_model();
     let m = first_modes(&model, Speeds::from_rpm_ratio(0.0, -1.7), 6).unwrap();
     assert_eq!(m.len(), 6);
-    for (mode, paper) in m.iter().zip(TABLE1) {
+    // The same model without damping gives the undamped natural frequencies.
+    let mut undamped_model = model.clone();
+    undamped_model.c = faer::Mat::zeros(model.n(), model.n());
+    let u = first_modes(&undamped_model, Speeds::from_rpm_ratio(0.0, -1.7), 6).unwrap();
+    for ((mode, undamped), paper) in m.iter().zip(&u).zip(TABLE1) {
         // The paper's 3 % is its own MATLAB-versus-ANSYS agreement; the default geometry was
-        // designed to land far closer (0.04 % in an independent FE), so 3 % is the spec and
-        // 0.1 % the design.
-        let undamped = mode.eigenvalue.norm() / (2.0 * std::f64::consts::PI);
+        // designed to land far closer (0.04 % in an independent FE), so 3 % is the spec for
+        // the damped frequencies and 0.1 % the design for the undamped ones.
         assert!(
             rel(mode.frequency_hz, paper) < 0.03,
             "{} vs {paper}",
             mode.frequency_hz
         );
         assert!(
-            rel(undamped, paper) < 1e-3,
-            "undamped {undamped} vs {paper}"
+            rel(undamped.frequency_hz, paper) < 1e-3,
+            "undamped {} vs {paper}",
+            undamped.frequency_hz
+        );
+        assert_eq!(
+            (mode.mode_type, mode.structure),
+            (undamped.mode_type, undamped.structure)
         );
     }
     // Single modes are the torsion modes of LP and HP.

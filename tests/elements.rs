@@ -189,6 +189,7 @@ fn fmt_table(table: &[Vec<f64>]) -> String {
 /// Check a mesh-refinement table (meshes doubling): the error falls with every refinement,
 /// over the last two halvings it falls by at least `min_ratio` per halving (the asymptotic
 /// convergence order), and the finest mesh is within `tol`.
+#[allow(clippy::needless_range_loop)] // `mode` indexes the columns of every row
 fn check_convergence(label: &str, meshes: &[usize], table: &[Vec<f64>], tol: f64, min_ratio: f64) {
     // Below this the error is rounding in the eigen-solve (about eps times the ratio of the
     // largest to the smallest eigenvalue), not discretisation, and need not follow the rate.
@@ -247,7 +248,7 @@ impl Rng {
 /// from very stocky (L/od = 0.2) to slender (L/od = 40); steel-to-aluminium materials.
 fn random_element(rng: &mut Rng, i: usize) -> BeamElement {
     let od = rng.range(0.01, 0.5);
-    let id = if i % 2 == 0 {
+    let id = if i.is_multiple_of(2) {
         0.0
     } else {
         od * rng.range(0.05, 0.95)
@@ -325,13 +326,14 @@ fn timoshenko_matrices_converge_to_euler_bernoulli_as_kappa_grows() {
     // Expected: the same textbook matrices. The Timoshenko terms are analytic in phi, so the
     // difference must shrink in proportion to phi = 12 E I / (kappa G A L^2) as kappa grows:
     // checked as a monotone decrease and |difference| <= 10 phi (relative to the largest
-    // entry; the coefficients of phi in the element formulas are at most about 3 relative to
-    // that entry), ending below 1e-9 at phi ~ 1e-10.
-    let (l, d) = (0.1, 0.08); // stocky: phi = 0.68 with Cowper's kappa
+    // entry; the measured worst ratio difference / phi is 2.0), ending below 1e-9 at
+    // phi ~ 1e-10.
+    let (l, d) = (0.1, 0.08); // stocky: phi = 1.41 with Cowper's kappa
     let base = BeamElement::new(l, solid(d), steel());
     let s = base.section;
     let (k, mt, mr) = textbook_eb(base.material.e, s.inertia(), base.material.rho, s.area(), l);
     let mut previous = [f64::INFINITY; 3];
+    let mut worst_ratio = 0.0_f64;
     for exponent in 0..=10 {
         let mut el = base;
         el.kappa = base.kappa * 10f64.powi(exponent);
@@ -353,14 +355,16 @@ fn timoshenko_matrices_converge_to_euler_bernoulli_as_kappa_grows() {
                 dnow <= 10.0 * phi,
                 "{which}: difference {dnow:e} is not O(phi = {phi:e})"
             );
+            worst_ratio = worst_ratio.max(dnow / phi);
             *dprev = dnow;
         }
         if exponent == 0 {
-            // At Cowper's kappa the element is far from Euler-Bernoulli (phi = 0.68).
+            // At Cowper's kappa the element is far from Euler-Bernoulli (phi = 1.41).
             assert!(diffs[0] > 0.1, "shear has no visible effect: {diffs:?}");
         }
     }
     assert!(previous.iter().all(|&x| x < 1e-9), "{previous:?}");
+    eprintln!("largest difference / phi: {worst_ratio:.3}");
 }
 
 // ---------------------------------------------------------------------------
@@ -410,7 +414,7 @@ fn timoshenko_beam_frequencies_converge_to_closed_form() {
     // (its shape functions are the exact static solution for end loads only), while in a
     // vibration mode the shear force varies; so the shear energy has an O(h) strain error and
     // the frequencies converge as h^2, not h^4 as for Euler-Bernoulli (measured: a factor
-    // 3.98-4.03 per halving over the last two halvings). Hence three checks:
+    // 4.05-4.25 per halving over the last two halvings). Hence three checks:
     // - rate: at least 3.5 per halving over the last two halvings (h^2 is 4);
     // - at 40 elements: error below 0.15 % (measured max 0.12 %, mode 4 free-free; modes 1-3
     //   are below 0.06 %);

@@ -26,7 +26,7 @@ use crate::model::{Dof, Model, Structure, TorsionBc};
 pub const RIGID_BODY_LIMIT: f64 = 1e-2;
 
 /// Two eigenvalues closer than this (relative) are one degenerate pair.
-const DEGENERATE: f64 = 1e-6;
+const DEGENERATE: f64 = 1e-5;
 
 /// Modes with a damping ratio at or above this are overdamped in all but name (the stiffness-
 /// proportional damping of the highest finite-element modes) and are omitted.
@@ -180,8 +180,10 @@ fn eigenpairs(
     let n = m.nrows();
     // Symmetric scaling with M = L L^T: q = L^-T p turns the problem into
     // p'' + Ds p' + Ks p = 0, Ks = L^-1 K L^-T. The state [p, p'/s] with s^2 ~ max(Ks) keeps the
-    // state matrix balanced, so the eigenvalue solver's absolute error (about eps |A|) stays
-    // far below the low frequencies of interest.
+    // state matrix balanced, so the eigenvalue solver's absolute error is about eps times the
+    // highest frequency. The relative error of the lowest frequencies still grows with the
+    // square of the ratio of highest to lowest frequency: models with very light nodes on
+    // very stiff springs lose digits there.
     let llt = m
         .llt(Side::Lower)
         .map_err(|_| ModalError::MassNotPositiveDefinite)?;

@@ -121,11 +121,10 @@ pub fn friswell_5_9_1(elements: usize, kxx: f64, kyy: f64) -> Geometry {
 }
 
 /// Friswell et al. (2010) example 5.9.9, the overhung rotor: the 5.9.1 shaft with bearings of
-/// 10 MN/m at 0 and 1.0 m and the 0.35 m disc (51.52 kg, Ip 0.805, Id 0.4235) at the free end
-/// 1.5 m, the 0.28 m disc (32.59 kg, Ip 0.3296, Id 0.1781) at 0.5 m. 6 elements.
+/// 10 MN/m at 0 and 1.0 m and one disc, the 0.35 m disc (51.52 kg, Ip 0.805, Id 0.4235), at
+/// the free end 1.5 m. 6 elements.
 pub fn friswell_5_9_9() -> Geometry {
     let mut g = single_rotor(211e9, 81.2e9, 7810.0, 0.25, 6, 0.05, 0.0);
-    g.discs.push(disc(3, 32.59, 0.1781, 0.3296));
     g.discs.push(disc(7, 51.52, 0.4235, 0.805));
     g.bearings.push(bearing_to_ground(1, 10e6, 10e6));
     g.bearings.push(bearing_to_ground(5, 10e6, 10e6));

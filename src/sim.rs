@@ -1,0 +1,828 @@
+//! Simulation: parameters -> assembled model -> integrator, advanced in time with the rub law.
+//! No FFI here; the FMU and the tests drive it the same way.
+//!
+//! Time stepping: a communication step H is split into `n = ceil(H / step)` equal sub-steps of
+//! the HHT-alpha integrator ([`crate::solver`]). The rub acts on five contact DOFs (disc 1's
+//! ux, uy, rz and the casing node's ux, uy); with the linear part condensed on them, a sub-step is
+//! two dense products plus a 5 x 5 Newton iteration with the law's exact tangent.
+
+use std::fmt;
+
+use faer::{Mat, Side};
+
+use crate::analysis::modal::Speeds;
+use crate::analysis::response::unbalance_response;
+use crate::contact::{Mat5, RubLaw, RubState, Vec5};
+use crate::model::{
+    CasingModel, Dof, Geometry, Model, ModelError, ModelOptions, Structure, TorsionBc,
+};
+use crate::solver::{Factorization, Hht, LinearSystem, Workspace, linear_predictor};
+
+/// Everything that is fixed once the simulation is built.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SimConfig {
+    pub geometry: Geometry,
+    pub casing: CasingModel,
+    pub torsion: TorsionBc,
+    /// Largest internal step (s).
+    pub step: f64,
+    /// HHT alpha in [-1/3, 0].
+    pub hht_alpha: f64,
+    /// Start from the linear steady unbalance response instead of rest.
+    pub start_steady: bool,
+}
+
+impl SimConfig {
+    pub fn new(geometry: Geometry) -> Self {
+        Self {
+            torsion: geometry.torsion,
+            geometry,
+            casing: CasingModel::Beam,
+            step: DEFAULT_STEP,
+            hht_alpha: 0.0,
+            start_steady: false,
+        }
+    }
+}
+
+/// The default internal step (s), from the convergence study (`scripts/convergence`).
+pub const DEFAULT_STEP: f64 = 1e-4;
+
+/// Newton iterations allowed per sub-step before the step is refused.
+const NEWTON_MAX_ITER: usize = 40;
+/// Relative speed change beyond which the effective matrix is refactorised.
+const REFACTOR_RELATIVE: f64 = 2e-3;
+/// Displacement magnitude (m) beyond which a step counts as diverged.
+const DIVERGED_DISPLACEMENT: f64 = 1.0;
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum SimError {
+    Model(ModelError),
+    Config {
+        name: String,
+        value: f64,
+        reason: String,
+    },
+    /// Newton on the contact DOFs did not converge.
+    NewtonDiverged {
+        t: f64,
+        iterations: usize,
+        residual: f64,
+    },
+    /// The state became non-finite or absurdly large.
+    Diverged {
+        t: f64,
+        max_displacement: f64,
+    },
+    /// The effective matrix could not be factorised.
+    Singular {
+        h: f64,
+    },
+    BadState(String),
+}
+
+impl fmt::Display for SimError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            SimError::Model(e) => e.fmt(f),
+            SimError::Config {
+                name,
+                value,
+                reason,
+            } => write!(f, "`{name}` = {value}: {reason}"),
+            SimError::NewtonDiverged {
+                t,
+                iterations,
+                residual,
+            } => write!(
+                f,
+                "the rub contact iteration did not converge at t = {t} s ({iterations} iterations, \
+                 residual {residual:.3e} m): reduce `solver.step` or `rub.stiffness`"
+            ),
+            SimError::Diverged {
+                t,
+                max_displacement,
+            } => write!(
+                f,
+                "the response diverged at t = {t} s (displacement {max_displacement:.3e} m): check \
+                 the speeds, unbalances and rub stiffness, or reduce `solver.step`"
+            ),
+            SimError::Singular { h } => {
+                write!(f, "the effective matrix is singular for step {h} s")
+            }
+            SimError::BadState(s) => write!(f, "invalid simulation state: {s}"),
+        }
+    }
+}
+
+impl std::error::Error for SimError {}
+
+impl From<ModelError> for SimError {
+    fn from(e: ModelError) -> Self {
+        SimError::Model(e)
+    }
+}
+
+/// The rub pair's DOFs in the free numbering, and the load columns of its forces.
+#[derive(Debug, Clone)]
+struct RubDofs {
+    /// Free DOF index of `[x_d, y_d, theta_d, x_c, y_c]` (`None` for a clamped twist).
+    dof: [Option<usize>; 5],
+    /// First load column of the contact forces in B.
+    col: usize,
+    /// The rotor the rub disc sits on.
+    rotor: Structure,
+}
+
+/// Time-varying state of the simulation.
+#[derive(Debug, Clone, PartialEq)]
+pub struct State {
+    pub t: f64,
+    pub u: Mat<f64>,
+    pub v: Mat<f64>,
+    pub a: Mat<f64>,
+    /// Spool angles (rad) and speeds (rad/s) at t.
+    pub phi: [f64; 2],
+    pub omega: [f64; 2],
+    /// Load amplitudes at t (unbalance forces, then contact forces).
+    pub p: Mat<f64>,
+    pub rub: RubState,
+}
+
+/// Inputs, held between communication points (speeds may ramp with their derivatives).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Inputs {
+    /// Spool speeds (rad/s) at `t_set`, and their rates (rad/s^2).
+    pub speed: [f64; 2],
+    pub speed_rate: [f64; 2],
+    pub t_set: f64,
+    /// Unbalance of each disc (kg m).
+    pub unbalance: Vec<f64>,
+}
+
+/// The tunable rub settings.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RubSettings {
+    pub enabled: bool,
+    pub law: RubLaw,
+}
+
+pub struct Simulation {
+    pub model: Model,
+    pub config: SimConfig,
+    hht: Hht,
+    b: Mat<f64>,
+    rub_dofs: Option<RubDofs>,
+    pub rub: RubSettings,
+    pub inputs: Inputs,
+    pub state: State,
+    /// Up to two cached factorisations (step sizes / speeds).
+    cache: Vec<Factorization>,
+    ws: Workspace,
+    p_next: Mat<f64>,
+    q: Mat<f64>,
+    /// Free index of each rotor's clamped drive DOF row, as full index (for reactions).
+    clamps: [Option<usize>; 2],
+}
+
+fn rotor_index(s: Structure) -> usize {
+    match s {
+        Structure::Hp => 1,
+        _ => 0,
+    }
+}
+
+impl Simulation {
+    /// Build the model and the integrator; the state starts at rest (or in the linear steady
+    /// state) at `t0` with the given inputs.
+    pub fn new(
+        config: SimConfig,
+        t0: f64,
+        speed: [f64; 2],
+        unbalance: Option<Vec<f64>>,
+    ) -> Result<Self, SimError> {
+        if !(config.step.is_finite() && config.step > 0.0) {
+            return Err(SimError::Config {
+                name: "solver.step".into(),
+                value: config.step,
+                reason: "must be a finite number > 0".into(),
+            });
+        }
+        if !(config.hht_alpha.is_finite() && (-1.0 / 3.0..=0.0).contains(&config.hht_alpha)) {
+            return Err(SimError::Config {
+                name: "solver.hht_alpha".into(),
+                value: config.hht_alpha,
+                reason: "must lie in [-1/3, 0]".into(),
+            });
+        }
+        let model = Model::build(
+            &config.geometry,
+            ModelOptions {
+                casing: config.casing,
+                torsion: config.torsion,
+            },
+        )?;
+        let n = model.n();
+        let nd = model.discs.len();
+
+        // Load columns: ux, uy of each disc, then the five contact columns.
+        let rub_pair = model.rub;
+        let m_cols = 2 * nd + if rub_pair.is_some() { 5 } else { 0 };
+        let mut b = Mat::<f64>::zeros(n, m_cols);
+        for (k, d) in model.discs.iter().enumerate() {
+            for (j, dof) in [Dof::Ux, Dof::Uy].into_iter().enumerate() {
+                if let Some(i) = model.layout.free_dof(d.structure, d.node, dof) {
+                    b[(i, 2 * k + j)] = 1.0;
+                }
+            }
+        }
+        let rub_dofs = rub_pair.map(|r| {
+            let d = &model.discs[r.disc];
+            let l = &model.layout;
+            let dof = [
+                l.free_dof(d.structure, d.node, Dof::Ux),
+                l.free_dof(d.structure, d.node, Dof::Uy),
+                l.free_dof(d.structure, d.node, Dof::Rz),
+                l.free_dof(Structure::Casing, r.casing_node, Dof::Ux),
+                l.free_dof(Structure::Casing, r.casing_node, Dof::Uy),
+            ];
+            let col = 2 * nd;
+            for (j, i) in dof.iter().enumerate() {
+                if let Some(i) = *i {
+                    b[(i, col + j)] = 1.0;
+                }
+            }
+            // Free-free torsion: inertia relief balances the rub torque by a drive torque spread
+            // over the rotor in proportion to its polar inertia (consistent mass), so the net
+            // torque on the rotor's rigid rotation is zero.
+            if model.options.torsion == TorsionBc::FreeFree
+                && let Some(lr) = l.structure(d.structure)
+            {
+                let rz: Vec<usize> = (0..lr.nodes())
+                    .filter_map(|nd| l.free_dof(d.structure, nd, Dof::Rz))
+                    .collect();
+                let w: Vec<f64> = (0..n)
+                    .map(|i| rz.iter().map(|&j| model.m[(i, j)]).sum())
+                    .collect();
+                let total: f64 = rz.iter().map(|&i| w[i]).sum();
+                for &i in &rz {
+                    b[(i, col + 2)] -= w[i] / total;
+                }
+            }
+            RubDofs {
+                dof,
+                col,
+                rotor: d.structure,
+            }
+        });
+
+        let law = config.geometry.rub.as_ref().map(|r| RubLaw {
+            stiffness: r.stiffness_N_per_m,
+            friction: r.friction_coefficient,
+            clearance: r.clearance_m,
+            offset: [r.casing_offset_x_m, r.casing_offset_y_m],
+            disc_radius: r.disc_radius_m,
+            regularisation: r.friction_regularisation_m_per_s,
+        });
+        let rub = RubSettings {
+            enabled: law.is_some(),
+            law: law.unwrap_or(RubLaw {
+                stiffness: 0.0,
+                friction: 0.0,
+                clearance: 1.0,
+                offset: [0.0, 0.0],
+                disc_radius: 1.0,
+                regularisation: 1.0,
+            }),
+        };
+        let unbalance =
+            unbalance.unwrap_or_else(|| model.discs.iter().map(|d| d.unbalance_kg_m).collect());
+        if unbalance.len() != nd {
+            return Err(SimError::BadState(format!(
+                "{} unbalances for {nd} discs",
+                unbalance.len()
+            )));
+        }
+        let mut clamps = [None, None];
+        for s in [Structure::Lp, Structure::Hp] {
+            if model.options.torsion == TorsionBc::DriveClamped
+                && let Some(dn) = model.geometry.beam(s).and_then(|b| b.drive_node)
+            {
+                clamps[rotor_index(s)] = model.layout.full_dof(s, dn - 1, Dof::Rz);
+            }
+        }
+        let hht = Hht {
+            alpha: config.hht_alpha,
+        };
+        let state = State {
+            t: t0,
+            u: Mat::zeros(n, 1),
+            v: Mat::zeros(n, 1),
+            a: Mat::zeros(n, 1),
+            phi: [0.0, 0.0],
+            omega: speed,
+            p: Mat::zeros(m_cols, 1),
+            rub: RubState::default(),
+        };
+        let mut sim = Simulation {
+            hht,
+            b,
+            rub_dofs,
+            rub,
+            inputs: Inputs {
+                speed,
+                speed_rate: [0.0, 0.0],
+                t_set: t0,
+                unbalance,
+            },
+            state,
+            cache: Vec::with_capacity(2),
+            ws: Workspace::new(n),
+            p_next: Mat::zeros(m_cols, 1),
+            q: Mat::zeros(m_cols, 1),
+            clamps,
+            config,
+            model,
+        };
+        sim.initialise()?;
+        Ok(sim)
+    }
+
+    /// (Re)compute the initial state at the current time from the current inputs: rest or the
+    /// linear steady state, consistent accelerations, and the integrator for the default step.
+    pub fn initialise(&mut self) -> Result<(), SimError> {
+        for (name, v) in [
+            ("lp.speed", self.inputs.speed[0]),
+            ("hp.speed", self.inputs.speed[1]),
+        ] {
+            check_speed(name, v)?;
+        }
+        let n = self.model.n();
+        let t0 = self.state.t;
+        self.state.omega = self.inputs.speed;
+        self.state.u.fill(0.0);
+        self.state.v.fill(0.0);
+        if self.config.start_steady {
+            let speeds = Speeds {
+                lp: self.state.omega[0],
+                hp: self.state.omega[1],
+            };
+            // The response module uses the discs' geometry unbalances; scale to the inputs.
+            let mut model = self.model.clone();
+            for (d, &u) in model.discs.iter_mut().zip(&self.inputs.unbalance) {
+                d.unbalance_kg_m = u;
+            }
+            let r = unbalance_response(&model, speeds)
+                .map_err(|e| SimError::BadState(e.to_string()))?;
+            // x(t) = Re(X e^{i w (t - t0)}) with the spool angles zero at t0.
+            for i in 0..n {
+                let (xl, xh) = (r.lp.x[i], r.hp.x[i]);
+                self.state.u[(i, 0)] = xl.re + xh.re;
+                self.state.v[(i, 0)] = -(r.lp.omega * xl.im + r.hp.omega * xh.im);
+            }
+        }
+        let p = self.loads_at(self.state.phi, self.state.omega, [0.0, 0.0]);
+        self.state.p.copy_from(&p);
+        self.state.rub = RubState::default();
+        if let Some(g) = self.contact_at_state() {
+            let col = self.rub_dofs.as_ref().unwrap().col;
+            for j in 0..5 {
+                self.state.p[(col + j, 0)] = g.force[j];
+            }
+            self.state.rub = g;
+        }
+        // M a0 = B p0 - D v0 - K u0.
+        let d = self
+            .model
+            .damping_gyroscopic(self.state.omega[0], self.state.omega[1]);
+        let mut rhs = &self.b * &self.state.p - &d * &self.state.v - &self.model.k * &self.state.u;
+        let llt = self
+            .model
+            .m
+            .llt(Side::Lower)
+            .map_err(|_| SimError::BadState("mass matrix not positive definite".into()))?;
+        faer::linalg::solvers::Solve::solve_in_place(&llt, rhs.as_mut());
+        self.state.a.copy_from(&rhs);
+        self.state.t = t0;
+        self.cache.clear();
+        self.factor(self.config.step, self.state.omega)?;
+        Ok(())
+    }
+
+    fn factor(&mut self, h: f64, omega: [f64; 2]) -> Result<usize, SimError> {
+        if let Some(i) = self
+            .cache
+            .iter()
+            .position(|f| f.matches(h, omega[0], omega[1]))
+        {
+            return Ok(i);
+        }
+        let sys = LinearSystem {
+            m: &self.model.m,
+            k: &self.model.k,
+            c: &self.model.c,
+            g_lp: &self.model.g_lp,
+            g_hp: &self.model.g_hp,
+            b: &self.b,
+        };
+        let f = Factorization::new(&sys, self.hht, h, omega[0], omega[1])
+            .ok_or(SimError::Singular { h })?;
+        if self.cache.len() == 2 {
+            self.cache.remove(0);
+        }
+        self.cache.push(f);
+        Ok(self.cache.len() - 1)
+    }
+
+    /// Unbalance load amplitudes for the given spool angles, speeds and accelerations.
+    fn loads_at(&self, phi: [f64; 2], omega: [f64; 2], accel: [f64; 2]) -> Mat<f64> {
+        let mut p = Mat::zeros(self.b.ncols(), 1);
+        self.fill_loads(&mut p, phi, omega, accel);
+        p
+    }
+
+    fn fill_loads(&self, p: &mut Mat<f64>, phi: [f64; 2], omega: [f64; 2], accel: [f64; 2]) {
+        for (k, d) in self.model.discs.iter().enumerate() {
+            let r = rotor_index(d.structure);
+            let (w, al) = (omega[r], accel[r]);
+            let ang = phi[r] + d.unbalance_phase_rad;
+            let u = self.inputs.unbalance[k];
+            let (s, c) = ang.sin_cos();
+            p[(2 * k, 0)] = u * (w * w * c + al * s);
+            p[(2 * k + 1, 0)] = u * (w * w * s - al * c);
+        }
+    }
+
+    fn contact_q(&self, u: &Mat<f64>, v: &Mat<f64>) -> Option<(Vec5, Vec5)> {
+        let rd = self.rub_dofs.as_ref()?;
+        let mut q = Vec5::zeros();
+        let mut qd = Vec5::zeros();
+        for (j, i) in rd.dof.iter().enumerate() {
+            if let Some(i) = *i {
+                q[j] = u[(i, 0)];
+                qd[j] = v[(i, 0)];
+            }
+        }
+        Some((q, qd))
+    }
+
+    fn spin_of_rub_rotor(&self, omega: [f64; 2]) -> f64 {
+        self.rub_dofs
+            .as_ref()
+            .map_or(0.0, |r| omega[rotor_index(r.rotor)])
+    }
+
+    fn contact_at_state(&self) -> Option<RubState> {
+        if !self.rub.enabled {
+            return None;
+        }
+        let (q, qd) = self.contact_q(&self.state.u, &self.state.v)?;
+        let g = self
+            .rub
+            .law
+            .evaluate(&q, &qd, self.spin_of_rub_rotor(self.state.omega));
+        g.in_contact.then_some(g)
+    }
+
+    /// Spool speeds and accelerations at time t from the held inputs.
+    fn speeds_at(&self, t: f64) -> ([f64; 2], [f64; 2]) {
+        let dt = t - self.inputs.t_set;
+        let s = self.inputs.speed;
+        let r = self.inputs.speed_rate;
+        ([s[0] + r[0] * dt, s[1] + r[1] * dt], r)
+    }
+
+    /// Advance from the current time `tc` by `h_comm`, in `ceil(h_comm / step)` equal
+    /// sub-steps. On failure the state stays at the last completed sub-step and the error says
+    /// why; [`Self::time`] is then the last successful time.
+    pub fn advance(&mut self, tc: f64, h_comm: f64) -> Result<(), SimError> {
+        let nsub = ((h_comm / self.config.step) - 1e-9).ceil().max(1.0) as usize;
+        let h = h_comm / nsub as f64;
+        for k in 1..=nsub {
+            let t1 = tc + h_comm * (k as f64 / nsub as f64);
+            self.substep(h, t1)?;
+        }
+        Ok(())
+    }
+
+    /// One integrator step of size h ending at t1.
+    fn substep(&mut self, h: f64, t1: f64) -> Result<(), SimError> {
+        let (omega1, accel) = self.speeds_at(t1);
+        for (name, v) in [("lp.speed", omega1[0]), ("hp.speed", omega1[1])] {
+            check_speed(name, v)?;
+        }
+        let omega0 = self.state.omega;
+        // Refactorise when a speed has moved away from the factorised one.
+        let idx = {
+            let near = |f: &Factorization| {
+                f.h == h
+                    && (0..2).all(|r| {
+                        let fo = [f.omega_lp, f.omega_hp][r];
+                        (omega1[r] - fo).abs() <= REFACTOR_RELATIVE * fo.abs().max(1.0)
+                    })
+            };
+            match self.cache.iter().rposition(near) {
+                Some(i) => i,
+                None => self.factor(h, omega1)?,
+            }
+        };
+        let alpha = self.hht.alpha;
+        let phi1 = [
+            self.state.phi[0] + 0.5 * h * (omega0[0] + omega1[0]),
+            self.state.phi[1] + 0.5 * h * (omega0[1] + omega1[1]),
+        ];
+        let mut p1 = std::mem::replace(&mut self.p_next, Mat::new());
+        self.fill_loads(&mut p1, phi1, omega1, accel);
+        let m_cols = self.b.ncols();
+        let ncontact_start = 2 * self.model.discs.len();
+        for j in 0..m_cols {
+            let prev = self.state.p[(j, 0)];
+            // Contact amplitudes at t1 are solved for below; their (1 + alpha) part enters there.
+            let next = if j >= ncontact_start { 0.0 } else { p1[(j, 0)] };
+            self.q[(j, 0)] = (1.0 + alpha) * next - alpha * prev;
+        }
+        {
+            let sys = LinearSystem {
+                m: &self.model.m,
+                k: &self.model.k,
+                c: &self.model.c,
+                g_lp: &self.model.g_lp,
+                g_hp: &self.model.g_hp,
+                b: &self.b,
+            };
+            let f = &self.cache[idx];
+            linear_predictor(
+                &sys,
+                f,
+                self.hht,
+                &mut self.ws,
+                &self.state.u,
+                &self.state.v,
+                &self.state.a,
+                &self.q,
+                (omega0[0], omega0[1]),
+                (omega1[0], omega1[1]),
+            );
+        }
+        let beta = self.hht.beta();
+        let gamma = self.hht.gamma();
+        let (c0, c1) = (1.0 / (beta * h * h), gamma / (beta * h));
+
+        let mut rub_state = RubState::default();
+        if self.rub.enabled
+            && let Some(rd) = self.rub_dofs.clone()
+        {
+            let f = &self.cache[idx];
+            let get = |m: &Mat<f64>, j: usize| rd.dof[j].map_or(0.0, |i| m[(i, 0)]);
+            let z_lin = Vec5::from_fn(|j, _| get(&self.ws.u_lin, j));
+            let ut = Vec5::from_fn(|j, _| get(&self.ws.ut, j));
+            let vt = Vec5::from_fn(|j, _| get(&self.ws.vt, j));
+            let pcc = Mat5::from_fn(|i, j| {
+                rd.dof[i].map_or(0.0, |r| f.pb[(r, rd.col + j)]) * (1.0 + alpha)
+            });
+            let spin = omega1[rotor_index(rd.rotor)];
+            let law = self.rub.law;
+            let eval = |z: &Vec5| law.evaluate(z, &(vt + (z - ut) * c1), spin);
+            let residual = |z: &Vec5, g: &RubState| z - z_lin - pcc * g.force;
+            // Start from the linear prediction plus last step's contact force.
+            let prev_g = Vec5::from_fn(|j, _| self.state.p[(rd.col + j, 0)]);
+            let mut z = z_lin + pcc * prev_g;
+            let mut g = eval(&z);
+            let mut r = residual(&z, &g);
+            if !g.in_contact && !self.state.rub.in_contact {
+                // No contact predicted: the linear step stands if it stays out of contact.
+                z = z_lin;
+                g = eval(&z);
+                r = residual(&z, &g);
+            }
+            let tol = |z: &Vec5| 1e-12 + 1e-10 * z.norm();
+            let mut it = 0;
+            while r.norm() > tol(&z) {
+                it += 1;
+                if it > NEWTON_MAX_ITER || !r.norm().is_finite() {
+                    return Err(SimError::NewtonDiverged {
+                        t: t1,
+                        iterations: it - 1,
+                        residual: r.norm(),
+                    });
+                }
+                let jac = Mat5::identity() + pcc * (g.stiffness + g.damping * c1);
+                let Some(dz) = jac.lu().solve(&(-r)) else {
+                    return Err(SimError::NewtonDiverged {
+                        t: t1,
+                        iterations: it,
+                        residual: r.norm(),
+                    });
+                };
+                // Backtracking: the law is only piecewise smooth (contact onset).
+                let mut lambda = 1.0;
+                loop {
+                    let zn = z + dz * lambda;
+                    let gn = eval(&zn);
+                    let rn = residual(&zn, &gn);
+                    if rn.norm() < r.norm() || lambda < 1e-3 {
+                        z = zn;
+                        g = gn;
+                        r = rn;
+                        break;
+                    }
+                    lambda *= 0.5;
+                }
+            }
+            for j in 0..5 {
+                p1[(rd.col + j, 0)] = g.force[j];
+            }
+            // u1 = u_lin + (1 + alpha) S^-1 B_c g.
+            for i in 0..self.model.n() {
+                let mut acc = 0.0;
+                for j in 0..5 {
+                    acc += f.pb[(i, rd.col + j)] * g.force[j];
+                }
+                self.ws.u_lin[(i, 0)] += (1.0 + alpha) * acc;
+            }
+            rub_state = g;
+        } else if let Some(rd) = &self.rub_dofs {
+            for j in 0..5 {
+                p1[(rd.col + j, 0)] = 0.0;
+            }
+        }
+
+        // Commit after the divergence check, so a failed step leaves the state untouched.
+        let mut max_u: f64 = 0.0;
+        let mut finite = true;
+        for i in 0..self.model.n() {
+            let u = self.ws.u_lin[(i, 0)];
+            finite &= u.is_finite();
+            max_u = max_u.max(u.abs());
+        }
+        if !finite || max_u > DIVERGED_DISPLACEMENT {
+            self.p_next = p1;
+            return Err(SimError::Diverged {
+                t: t1,
+                max_displacement: max_u,
+            });
+        }
+        for i in 0..self.model.n() {
+            let u1 = self.ws.u_lin[(i, 0)];
+            let a1 = c0 * (u1 - self.ws.ut[(i, 0)]);
+            self.state.u[(i, 0)] = u1;
+            self.state.a[(i, 0)] = a1;
+            self.state.v[(i, 0)] = self.ws.vt[(i, 0)] + gamma * h * a1;
+        }
+        self.p_next = std::mem::replace(&mut self.state.p, p1);
+        self.state.t = t1;
+        self.state.phi = phi1;
+        self.state.omega = omega1;
+        self.state.rub = rub_state;
+        Ok(())
+    }
+
+    pub fn time(&self) -> f64 {
+        self.state.t
+    }
+
+    /// Set the spool speeds (rad/s) from time t on, with rates (rad/s^2) for ramps.
+    pub fn set_speeds(&mut self, t: f64, speed: [f64; 2], rate: [f64; 2]) {
+        self.inputs = Inputs {
+            speed,
+            speed_rate: rate,
+            t_set: t,
+            unbalance: std::mem::take(&mut self.inputs.unbalance),
+        };
+    }
+
+    /// Free DOF value of u, v or a (`which` 0, 1, 2) at a node, 0 where the DOF does not exist or
+    /// is constrained. Casing nodes of the point-mass variant all read the point mass.
+    pub fn node_value(&self, s: Structure, node: usize, dof: Dof, which: usize) -> f64 {
+        let node = if s == Structure::Casing && self.model.options.casing == CasingModel::PointMass
+        {
+            0
+        } else {
+            node
+        };
+        let vec = [&self.state.u, &self.state.v, &self.state.a][which];
+        self.model
+            .layout
+            .free_dof(s, node, dof)
+            .map_or(0.0, |i| vec[(i, 0)])
+    }
+
+    /// The rub pair's current state (zero forces when out of contact or disabled).
+    pub fn rub_state(&self) -> &RubState {
+        &self.state.rub
+    }
+
+    /// The rub torque about +z on a rotor (N m; negative opposes a positive spin).
+    pub fn rub_torque(&self, rotor: Structure) -> f64 {
+        match &self.rub_dofs {
+            Some(rd) if rd.rotor == rotor => self.state.rub.force[2],
+            _ => 0.0,
+        }
+    }
+
+    /// The reaction torque of the drive clamp of a rotor (N m about +z), 0 for free-free torsion.
+    pub fn drive_torque(&self, rotor: Structure) -> f64 {
+        let Some(c) = self.clamps[rotor_index(rotor)] else {
+            return 0.0;
+        };
+        let full = &self.model.full;
+        let mut r = 0.0;
+        for (fi, &ff) in self.model.layout.full_of_free.iter().enumerate() {
+            r += full.m[(c, ff)] * self.state.a[(fi, 0)]
+                + full.c[(c, ff)] * self.state.v[(fi, 0)]
+                + full.k[(c, ff)] * self.state.u[(fi, 0)];
+        }
+        r
+    }
+
+    /// Load carried by bearing j: `K (u_a - u_b) + C (v_a - v_b)` (N), the force end a exerts on
+    /// end b (on the ground for a bearing to ground).
+    pub fn bearing_force(&self, j: usize) -> [f64; 2] {
+        let Some(b) = self.model.bearings.get(j) else {
+            return [0.0, 0.0];
+        };
+        let pick = |which: usize, end: Option<(Structure, usize)>| -> [f64; 2] {
+            end.map_or([0.0, 0.0], |(s, n)| {
+                [
+                    self.node_value(s, n, Dof::Ux, which),
+                    self.node_value(s, n, Dof::Uy, which),
+                ]
+            })
+        };
+        let (ua, ub) = (pick(0, Some(b.a)), pick(0, b.b));
+        let (va, vb) = (pick(1, Some(b.a)), pick(1, b.b));
+        let du = nalgebra::Vector2::new(ua[0] - ub[0], ua[1] - ub[1]);
+        let dv = nalgebra::Vector2::new(va[0] - vb[0], va[1] - vb[1]);
+        let f = b.coefficients.k * du + b.coefficients.c * dv;
+        [f[0], f[1]]
+    }
+
+    /// Vibration energy `v^T M v / 2 + u^T K u / 2` (J).
+    pub fn energy(&self) -> f64 {
+        let mv = &self.model.m * &self.state.v;
+        let ku = &self.model.k * &self.state.u;
+        let mut e = 0.0;
+        for i in 0..self.model.n() {
+            e += 0.5 * (self.state.v[(i, 0)] * mv[(i, 0)] + self.state.u[(i, 0)] * ku[(i, 0)]);
+        }
+        e
+    }
+
+    /// The state as numbers, for FMU state serialisation.
+    pub fn state_to_vec(&self) -> Vec<f64> {
+        let s = &self.state;
+        let mut out = vec![s.t, s.phi[0], s.phi[1], s.omega[0], s.omega[1]];
+        for m in [&s.u, &s.v, &s.a, &s.p] {
+            out.extend((0..m.nrows()).map(|i| m[(i, 0)]));
+        }
+        out
+    }
+
+    /// Restore [`Self::state_to_vec`] output; the rub state is re-evaluated from it.
+    pub fn state_from_vec(&mut self, x: &[f64]) -> Result<(), SimError> {
+        let n = self.model.n();
+        let m = self.b.ncols();
+        let want = 5 + 3 * n + m;
+        if x.len() != want {
+            return Err(SimError::BadState(format!(
+                "{} numbers, expected {want}",
+                x.len()
+            )));
+        }
+        if let Some(bad) = x.iter().position(|v| !v.is_finite()) {
+            return Err(SimError::BadState(format!("number {bad} is not finite")));
+        }
+        self.state.t = x[0];
+        self.state.phi = [x[1], x[2]];
+        self.state.omega = [x[3], x[4]];
+        let mut off = 5;
+        for (mat, len) in [
+            (&mut self.state.u, n),
+            (&mut self.state.v, n),
+            (&mut self.state.a, n),
+            (&mut self.state.p, m),
+        ] {
+            for i in 0..len {
+                mat[(i, 0)] = x[off + i];
+            }
+            off += len;
+        }
+        self.state.rub = self.contact_at_state().unwrap_or_default();
+        Ok(())
+    }
+}
+
+fn check_speed(name: &str, v: f64) -> Result<(), SimError> {
+    if v.is_finite() && v.abs() <= MAX_SPEED {
+        Ok(())
+    } else {
+        Err(SimError::Config {
+            name: name.into(),
+            value: v,
+            reason: format!("must be finite with |speed| <= {MAX_SPEED} rad/s"),
+        })
+    }
+}
+
+/// Largest spool speed accepted (rad/s): about 95 000 rev/min.
+pub const MAX_SPEED: f64 = 1e4;
