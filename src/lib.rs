@@ -8,6 +8,8 @@
 pub mod analysis;
 pub mod contact;
 pub mod fe;
+pub mod fmi2;
 pub mod model;
 pub mod sim;
 pub mod solver;
+pub mod vars;

@@ -30,6 +30,8 @@ pub struct SimConfig {
     pub hht_alpha: f64,
     /// Start from the linear steady unbalance response instead of rest.
     pub start_steady: bool,
+    /// Whether the rub law acts (if the geometry has a rub pair).
+    pub rub_enabled: bool,
 }
 
 impl SimConfig {
@@ -41,6 +43,7 @@ impl SimConfig {
             step: DEFAULT_STEP,
             hht_alpha: 0.0,
             start_steady: false,
+            rub_enabled: true,
         }
     }
 }
@@ -156,8 +159,11 @@ pub struct Inputs {
     pub speed: [f64; 2],
     pub speed_rate: [f64; 2],
     pub t_set: f64,
-    /// Unbalance of each disc (kg m).
+    /// Unbalance of each disc (kg m) at `unbalance_t_set`, and its rate (kg m/s). A changing
+    /// unbalance is treated quasi-statically (no d(U)/dt terms in the forcing).
     pub unbalance: Vec<f64>,
+    pub unbalance_rate: Vec<f64>,
+    pub unbalance_t_set: Vec<f64>,
 }
 
 /// The tunable rub settings.
@@ -285,7 +291,7 @@ impl Simulation {
             regularisation: r.friction_regularisation_m_per_s,
         });
         let rub = RubSettings {
-            enabled: law.is_some(),
+            enabled: law.is_some() && config.rub_enabled,
             law: law.unwrap_or(RubLaw {
                 stiffness: 0.0,
                 friction: 0.0,
@@ -333,6 +339,8 @@ impl Simulation {
                 speed,
                 speed_rate: [0.0, 0.0],
                 t_set: t0,
+                unbalance_rate: vec![0.0; nd],
+                unbalance_t_set: vec![t0; nd],
                 unbalance,
             },
             state,
@@ -381,7 +389,7 @@ impl Simulation {
                 self.state.v[(i, 0)] = -(r.lp.omega * xl.im + r.hp.omega * xh.im);
             }
         }
-        let p = self.loads_at(self.state.phi, self.state.omega, [0.0, 0.0]);
+        let p = self.loads_at(t0, self.state.phi, self.state.omega, [0.0, 0.0]);
         self.state.p.copy_from(&p);
         self.state.rub = RubState::default();
         if let Some(g) = self.contact_at_state() {
@@ -435,18 +443,26 @@ impl Simulation {
     }
 
     /// Unbalance load amplitudes for the given spool angles, speeds and accelerations.
-    fn loads_at(&self, phi: [f64; 2], omega: [f64; 2], accel: [f64; 2]) -> Mat<f64> {
+    fn loads_at(&self, t: f64, phi: [f64; 2], omega: [f64; 2], accel: [f64; 2]) -> Mat<f64> {
         let mut p = Mat::zeros(self.b.ncols(), 1);
-        self.fill_loads(&mut p, phi, omega, accel);
+        self.fill_loads(&mut p, t, phi, omega, accel);
         p
     }
 
-    fn fill_loads(&self, p: &mut Mat<f64>, phi: [f64; 2], omega: [f64; 2], accel: [f64; 2]) {
+    fn fill_loads(
+        &self,
+        p: &mut Mat<f64>,
+        t: f64,
+        phi: [f64; 2],
+        omega: [f64; 2],
+        accel: [f64; 2],
+    ) {
         for (k, d) in self.model.discs.iter().enumerate() {
             let r = rotor_index(d.structure);
             let (w, al) = (omega[r], accel[r]);
             let ang = phi[r] + d.unbalance_phase_rad;
-            let u = self.inputs.unbalance[k];
+            let i = &self.inputs;
+            let u = (i.unbalance[k] + i.unbalance_rate[k] * (t - i.unbalance_t_set[k])).max(0.0);
             let (s, c) = ang.sin_cos();
             p[(2 * k, 0)] = u * (w * w * c + al * s);
             p[(2 * k + 1, 0)] = u * (w * w * s - al * c);
@@ -532,7 +548,7 @@ impl Simulation {
             self.state.phi[1] + 0.5 * h * (omega0[1] + omega1[1]),
         ];
         let mut p1 = std::mem::replace(&mut self.p_next, Mat::new());
-        self.fill_loads(&mut p1, phi1, omega1, accel);
+        self.fill_loads(&mut p1, t1, phi1, omega1, accel);
         let m_cols = self.b.ncols();
         let ncontact_start = 2 * self.model.discs.len();
         for j in 0..m_cols {
@@ -683,12 +699,18 @@ impl Simulation {
 
     /// Set the spool speeds (rad/s) from time t on, with rates (rad/s^2) for ramps.
     pub fn set_speeds(&mut self, t: f64, speed: [f64; 2], rate: [f64; 2]) {
-        self.inputs = Inputs {
-            speed,
-            speed_rate: rate,
-            t_set: t,
-            unbalance: std::mem::take(&mut self.inputs.unbalance),
-        };
+        self.inputs.speed = speed;
+        self.inputs.speed_rate = rate;
+        self.inputs.t_set = t;
+    }
+
+    /// Let disc k's unbalance change at `rate` (kg m/s) from time t on, from its value at t.
+    pub fn set_unbalance_rate(&mut self, k: usize, t: f64, rate: f64) {
+        let i = &mut self.inputs;
+        i.unbalance[k] =
+            (i.unbalance[k] + i.unbalance_rate[k] * (t - i.unbalance_t_set[k])).max(0.0);
+        i.unbalance_rate[k] = rate;
+        i.unbalance_t_set[k] = t;
     }
 
     /// Free DOF value of u, v or a (`which` 0, 1, 2) at a node, 0 where the DOF does not exist or
@@ -768,13 +790,35 @@ impl Simulation {
         e
     }
 
-    /// The state as numbers, for FMU state serialisation.
+    /// The state as numbers, for FMU state serialisation: time, spool angles and speeds, u, v,
+    /// a, loads, the inputs (with their rates) and the tunable rub settings.
     pub fn state_to_vec(&self) -> Vec<f64> {
         let s = &self.state;
+        let i = &self.inputs;
+        let l = &self.rub.law;
         let mut out = vec![s.t, s.phi[0], s.phi[1], s.omega[0], s.omega[1]];
         for m in [&s.u, &s.v, &s.a, &s.p] {
-            out.extend((0..m.nrows()).map(|i| m[(i, 0)]));
+            out.extend((0..m.nrows()).map(|k| m[(k, 0)]));
         }
+        out.extend([
+            i.speed[0],
+            i.speed[1],
+            i.speed_rate[0],
+            i.speed_rate[1],
+            i.t_set,
+        ]);
+        for v in [&i.unbalance, &i.unbalance_rate, &i.unbalance_t_set] {
+            out.extend(v.iter().copied());
+        }
+        out.extend([
+            f64::from(u8::from(self.rub.enabled)),
+            l.stiffness,
+            l.friction,
+            l.clearance,
+            l.offset[0],
+            l.offset[1],
+            l.regularisation,
+        ]);
         out
     }
 
@@ -782,7 +826,8 @@ impl Simulation {
     pub fn state_from_vec(&mut self, x: &[f64]) -> Result<(), SimError> {
         let n = self.model.n();
         let m = self.b.ncols();
-        let want = 5 + 3 * n + m;
+        let nd = self.model.discs.len();
+        let want = 5 + 3 * n + m + 5 + 3 * nd + 7;
         if x.len() != want {
             return Err(SimError::BadState(format!(
                 "{} numbers, expected {want}",
@@ -792,21 +837,75 @@ impl Simulation {
         if let Some(bad) = x.iter().position(|v| !v.is_finite()) {
             return Err(SimError::BadState(format!("number {bad} is not finite")));
         }
-        self.state.t = x[0];
-        self.state.phi = [x[1], x[2]];
-        self.state.omega = [x[3], x[4]];
-        let mut off = 5;
-        for (mat, len) in [
-            (&mut self.state.u, n),
-            (&mut self.state.v, n),
-            (&mut self.state.a, n),
-            (&mut self.state.p, m),
-        ] {
-            for i in 0..len {
-                mat[(i, 0)] = x[off + i];
-            }
-            off += len;
+        let mut it = x.iter().copied();
+        let mut next = || it.next().expect("length checked");
+        let (t, p0, p1, w0, w1) = (next(), next(), next(), next(), next());
+        for w in [w0, w1] {
+            check_speed("state speed", w)?;
         }
+        let mut mats = [
+            Mat::zeros(n, 1),
+            Mat::zeros(n, 1),
+            Mat::zeros(n, 1),
+            Mat::zeros(m, 1),
+        ];
+        for mat in &mut mats {
+            for k in 0..mat.nrows() {
+                mat[(k, 0)] = next();
+            }
+        }
+        let speed = [next(), next()];
+        let rate = [next(), next()];
+        let t_set = next();
+        let mut vecs = [vec![0.0; nd], vec![0.0; nd], vec![0.0; nd]];
+        for v in &mut vecs {
+            for e in v.iter_mut() {
+                *e = next();
+            }
+        }
+        let enabled = next() != 0.0;
+        let law = RubLaw {
+            stiffness: next(),
+            friction: next(),
+            clearance: next(),
+            offset: [next(), next()],
+            disc_radius: self.rub.law.disc_radius,
+            regularisation: next(),
+        };
+        if law.stiffness < 0.0
+            || law.friction < 0.0
+            || law.clearance <= 0.0
+            || law.regularisation <= 0.0
+        {
+            return Err(SimError::BadState("rub settings out of range".into()));
+        }
+        if vecs[0].iter().any(|u| *u < 0.0) {
+            return Err(SimError::BadState("negative unbalance".into()));
+        }
+        let [u, v, a, p] = mats;
+        self.state = State {
+            t,
+            u,
+            v,
+            a,
+            phi: [p0, p1],
+            omega: [w0, w1],
+            p,
+            rub: RubState::default(),
+        };
+        let [unbalance, unbalance_rate, unbalance_t_set] = vecs;
+        self.inputs = Inputs {
+            speed,
+            speed_rate: rate,
+            t_set,
+            unbalance,
+            unbalance_rate,
+            unbalance_t_set,
+        };
+        self.rub = RubSettings {
+            enabled: enabled && self.rub_dofs.is_some(),
+            law,
+        };
         self.state.rub = self.contact_at_state().unwrap_or_default();
         Ok(())
     }

@@ -1,0 +1,281 @@
+//! Serialized FMU state: versioned, self-checking bytes.
+//!
+//! Layout (little endian): magic `DRCSTATE`, format version (u32), GUID (u32 length + UTF-8),
+//! the FSM state (u8), start time, stop time flag (u8) and value, time, last successful time
+//! (f64), input rates (u32 count + f64s), variable values (u32 count, then per value a tag byte
+//! and its payload), explicit flags (one byte each), the simulation state (u8 flag, u32 count +
+//! f64s), and a trailing FNV-1a 64-bit checksum of everything before it.
+
+use super::instance::{Fsm, Value};
+use crate::vars::GUID;
+
+const MAGIC: &[u8; 8] = b"DRCSTATE";
+const VERSION: u32 = 1;
+/// Upper bound on any count in the bytes, against absurd allocations from garbage.
+const MAX_COUNT: u32 = 1 << 20;
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Saved {
+    pub guid: String,
+    pub fsm: Fsm,
+    pub start_time: f64,
+    pub stop_time: Option<f64>,
+    pub time: f64,
+    pub last_successful_time: f64,
+    pub rates: Vec<f64>,
+    pub values: Vec<Value>,
+    pub explicit: Vec<bool>,
+    pub sim: Option<Vec<f64>>,
+}
+
+fn fnv1a(bytes: &[u8]) -> u64 {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for b in bytes {
+        h ^= u64::from(*b);
+        h = h.wrapping_mul(0x0100_0000_01b3);
+    }
+    h
+}
+
+pub fn encode(s: &Saved) -> Vec<u8> {
+    let mut out = Vec::new();
+    out.extend_from_slice(MAGIC);
+    out.extend_from_slice(&VERSION.to_le_bytes());
+    let put_u32 = |out: &mut Vec<u8>, v: usize| out.extend_from_slice(&(v as u32).to_le_bytes());
+    put_u32(&mut out, s.guid.len());
+    out.extend_from_slice(s.guid.as_bytes());
+    out.push(s.fsm.code());
+    out.extend_from_slice(&s.start_time.to_le_bytes());
+    out.push(u8::from(s.stop_time.is_some()));
+    out.extend_from_slice(&s.stop_time.unwrap_or(0.0).to_le_bytes());
+    out.extend_from_slice(&s.time.to_le_bytes());
+    out.extend_from_slice(&s.last_successful_time.to_le_bytes());
+    put_u32(&mut out, s.rates.len());
+    for r in &s.rates {
+        out.extend_from_slice(&r.to_le_bytes());
+    }
+    put_u32(&mut out, s.values.len());
+    for v in &s.values {
+        match v {
+            Value::Real(x) => {
+                out.push(0);
+                out.extend_from_slice(&x.to_le_bytes());
+            }
+            Value::Integer(x) => {
+                out.push(1);
+                out.extend_from_slice(&x.to_le_bytes());
+            }
+            Value::Boolean(x) => {
+                out.push(2);
+                out.push(u8::from(*x));
+            }
+            Value::Str(x) => {
+                out.push(3);
+                put_u32(&mut out, x.len());
+                out.extend_from_slice(x.as_bytes());
+            }
+        }
+    }
+    put_u32(&mut out, s.explicit.len());
+    out.extend(s.explicit.iter().map(|b| u8::from(*b)));
+    match &s.sim {
+        Some(x) => {
+            out.push(1);
+            put_u32(&mut out, x.len());
+            for v in x {
+                out.extend_from_slice(&v.to_le_bytes());
+            }
+        }
+        None => out.push(0),
+    }
+    let sum = fnv1a(&out);
+    out.extend_from_slice(&sum.to_le_bytes());
+    out
+}
+
+struct Reader<'a> {
+    b: &'a [u8],
+    at: usize,
+}
+
+impl<'a> Reader<'a> {
+    fn take(&mut self, n: usize) -> Result<&'a [u8], String> {
+        let end = self
+            .at
+            .checked_add(n)
+            .filter(|&e| e <= self.b.len())
+            .ok_or("the bytes end early")?;
+        let s = &self.b[self.at..end];
+        self.at = end;
+        Ok(s)
+    }
+    fn u8(&mut self) -> Result<u8, String> {
+        Ok(self.take(1)?[0])
+    }
+    fn u32(&mut self) -> Result<u32, String> {
+        Ok(u32::from_le_bytes(self.take(4)?.try_into().unwrap()))
+    }
+    fn count(&mut self) -> Result<usize, String> {
+        let n = self.u32()?;
+        if n > MAX_COUNT {
+            return Err(format!("implausible count {n}"));
+        }
+        Ok(n as usize)
+    }
+    fn f64(&mut self) -> Result<f64, String> {
+        Ok(f64::from_le_bytes(self.take(8)?.try_into().unwrap()))
+    }
+    fn i32(&mut self) -> Result<i32, String> {
+        Ok(i32::from_le_bytes(self.take(4)?.try_into().unwrap()))
+    }
+    fn string(&mut self) -> Result<String, String> {
+        let n = self.count()?;
+        String::from_utf8(self.take(n)?.to_vec()).map_err(|_| "a string is not UTF-8".into())
+    }
+}
+
+/// Check and decode serialized bytes: magic, version, GUID, checksum and exact length.
+pub fn decode(bytes: &[u8]) -> Result<Saved, String> {
+    if bytes.len() < MAGIC.len() + 4 + 8 {
+        return Err(format!(
+            "{} bytes are too few to be an FMU state",
+            bytes.len()
+        ));
+    }
+    if &bytes[..8] != MAGIC {
+        return Err("not an FMU state of DualRotorCasing (bad magic number)".into());
+    }
+    let (body, sum) = bytes.split_at(bytes.len() - 8);
+    let mut r = Reader { b: body, at: 8 };
+    let version = r.u32()?;
+    if version != VERSION {
+        return Err(format!(
+            "format version {version}, this FMU reads version {VERSION}"
+        ));
+    }
+    if fnv1a(body) != u64::from_le_bytes(sum.try_into().unwrap()) {
+        return Err("checksum mismatch: the bytes are corrupt".into());
+    }
+    let guid = r.string()?;
+    if guid != GUID {
+        return Err(format!(
+            "made by another model (GUID {guid}, this FMU is {GUID})"
+        ));
+    }
+    let fsm = Fsm::from_code(r.u8()?).ok_or("bad FSM state code")?;
+    let start_time = r.f64()?;
+    let has_stop = r.u8()? != 0;
+    let stop = r.f64()?;
+    let time = r.f64()?;
+    let last_successful_time = r.f64()?;
+    let n = r.count()?;
+    let rates = (0..n).map(|_| r.f64()).collect::<Result<Vec<_>, _>>()?;
+    let n = r.count()?;
+    let mut values = Vec::with_capacity(n);
+    for _ in 0..n {
+        values.push(match r.u8()? {
+            0 => Value::Real(r.f64()?),
+            1 => Value::Integer(r.i32()?),
+            2 => Value::Boolean(r.u8()? != 0),
+            3 => Value::Str(r.string()?),
+            t => return Err(format!("bad value tag {t}")),
+        });
+    }
+    let n = r.count()?;
+    let explicit = r.take(n)?.iter().map(|b| *b != 0).collect();
+    let sim = match r.u8()? {
+        0 => None,
+        1 => {
+            let n = r.count()?;
+            Some((0..n).map(|_| r.f64()).collect::<Result<Vec<_>, _>>()?)
+        }
+        f => return Err(format!("bad simulation flag {f}")),
+    };
+    if r.at != body.len() {
+        return Err(format!("{} stray bytes after the state", body.len() - r.at));
+    }
+    for (what, v) in [
+        ("start time", start_time),
+        ("stop time", stop),
+        ("time", time),
+        ("last time", last_successful_time),
+    ] {
+        if !v.is_finite() {
+            return Err(format!("the {what} is not finite"));
+        }
+    }
+    if rates.iter().any(|v| !v.is_finite()) {
+        return Err("an input rate is not finite".into());
+    }
+    Ok(Saved {
+        guid,
+        fsm,
+        start_time,
+        stop_time: has_stop.then_some(stop),
+        time,
+        last_successful_time,
+        rates,
+        values,
+        explicit,
+        sim,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sample() -> Saved {
+        Saved {
+            guid: GUID.into(),
+            fsm: Fsm::StepComplete,
+            start_time: 0.0,
+            stop_time: Some(2.0),
+            time: 0.5,
+            last_successful_time: 0.5,
+            rates: vec![1.0, -2.0],
+            values: vec![
+                Value::Real(3.5),
+                Value::Integer(2),
+                Value::Boolean(true),
+                Value::Str("a#b".into()),
+            ],
+            explicit: vec![true, false, true, false],
+            sim: Some(vec![1.0, 2.0, 3.0]),
+        }
+    }
+
+    #[test]
+    fn round_trip() {
+        let s = sample();
+        assert_eq!(decode(&encode(&s)).unwrap(), s);
+    }
+
+    #[test]
+    fn every_corruption_is_caught() {
+        let bytes = encode(&sample());
+        // Flip each byte in turn: magic, version, checksum or content must complain.
+        for i in 0..bytes.len() {
+            let mut b = bytes.clone();
+            b[i] ^= 0x5a;
+            assert!(decode(&b).is_err(), "flipping byte {i} went unnoticed");
+        }
+        for len in 0..bytes.len() {
+            assert!(
+                decode(&bytes[..len]).is_err(),
+                "truncation to {len} went unnoticed"
+            );
+        }
+        let mut longer = bytes.clone();
+        longer.push(0);
+        assert!(decode(&longer).is_err());
+    }
+
+    #[test]
+    fn foreign_guid_is_rejected() {
+        let mut s = sample();
+        s.guid = "{00000000-0000-0000-0000-000000000000}".into();
+        let e = decode(&encode(&s)).unwrap_err();
+        assert!(e.contains("another model"), "{e}");
+    }
+}
