@@ -151,15 +151,20 @@ pub struct Logger {
 impl Logger {
     /// Log `message` under `category`. Errors and fatals always go out; the rest only with
     /// debug logging on and the category enabled. `#` is FMI's escape: written `##`.
+    /// Whether a message of this status and category would be passed on.
+    pub fn enabled(&self, status: Fmi2Status, category: &str) -> bool {
+        self.callback.is_some()
+            && (status >= Fmi2Status::Error
+                || (self.debug
+                    && LOG_CATEGORIES
+                        .iter()
+                        .position(|(c, _)| *c == category)
+                        .is_some_and(|i| self.categories[i])))
+    }
+
     pub fn log(&self, status: Fmi2Status, category: &str, message: &str) {
         let Some(cb) = self.callback else { return };
-        let enabled = status >= Fmi2Status::Error
-            || (self.debug
-                && LOG_CATEGORIES
-                    .iter()
-                    .position(|(c, _)| *c == category)
-                    .is_some_and(|i| self.categories[i]));
-        if !enabled {
+        if !self.enabled(status, category) {
             return;
         }
         let text = message.replace('#', "##").replace('\0', " ");
@@ -389,16 +394,19 @@ impl Instance {
 
     /// Which variables may be set now (FMI 2.0 section 4.2.4 and table 2.2.7).
     fn settable(&self, s: &VarSpec) -> R<()> {
-        let ok = match (self.fsm, s.causality, s.variability) {
+        let ok = matches!(
+            (self.fsm, s.causality, s.variability),
             (
                 Fsm::Instantiated | Fsm::InitializationMode,
                 Causality::Parameter | Causality::Input,
-                _,
-            ) => true,
-            (Fsm::StepComplete, Causality::Input, _) => true,
-            (Fsm::StepComplete, Causality::Parameter, Variability::Tunable) => true,
-            _ => false,
-        };
+                _
+            ) | (Fsm::StepComplete, Causality::Input, _)
+                | (
+                    Fsm::StepComplete,
+                    Causality::Parameter,
+                    Variability::Tunable
+                )
+        );
         if ok {
             Ok(())
         } else if s.causality == Causality::Output {
@@ -774,7 +782,7 @@ impl Instance {
                 self.time = from + h;
                 self.last_successful_time = self.time;
                 let now = sim.rub_state().in_contact;
-                if now != was_in_contact {
+                if now != was_in_contact && self.logger.enabled(Fmi2Status::Ok, "logEvents") {
                     let what = if now {
                         "contact onset"
                     } else {

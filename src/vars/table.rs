@@ -43,6 +43,7 @@ pub enum Type {
 }
 
 /// The enumeration types: (name, [(item name, value, description)]).
+#[allow(clippy::type_complexity)]
 pub const ENUMERATIONS: &[(&str, &[(&str, i32, &str)])] = &[
     (
         "CasingModel",
@@ -245,6 +246,7 @@ impl Builder {
             description,
         });
     }
+    #[allow(clippy::too_many_arguments)]
     fn param(
         &mut self,
         name: &str,

@@ -1,0 +1,201 @@
+//! `pack-fmu`: packs the FMI 2.0 Co-Simulation FMU `DualRotorCasing.fmu`.
+//!
+//! ```text
+//! pack-fmu --lib PATH_TO_SO --out PATH.fmu
+//! ```
+//! The archive holds `modelDescription.xml` (rendered by `build.rs` from the variable table),
+//! `binaries/linux64/DualRotorCasing.so` (the given shared library), the default geometry under
+//! `resources/` and a short `documentation/index.html`. Deflate, forward slashes, fixed
+//! timestamps, so the same inputs give the same bytes. Errors: one line on stderr, exit 2.
+
+use std::io::Write;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use dual_rotor_casing::model::geometry::{DEFAULT_GEOMETRY_JSON, Geometry};
+use dual_rotor_casing::vars::table::{self, Causality, Type, VarSpec};
+use dual_rotor_casing::vars::{GUID, MODEL_DESCRIPTION};
+use zip::write::SimpleFileOptions;
+use zip::{CompressionMethod, DateTime, ZipWriter};
+
+const MODEL_IDENTIFIER: &str = "DualRotorCasing";
+
+const USAGE: &str = "usage: pack-fmu --lib PATH_TO_SO --out PATH.fmu";
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    if args.iter().any(|a| a == "--help" || a == "-h") {
+        println!("{USAGE}");
+        return ExitCode::SUCCESS;
+    }
+    match run(&args) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("pack-fmu: {e}");
+            ExitCode::from(2)
+        }
+    }
+}
+
+fn run(args: &[String]) -> Result<(), String> {
+    let (lib, out) = parse_args(args)?;
+    let so = std::fs::read(&lib).map_err(|e| format!("cannot read {}: {e}", lib.display()))?;
+    if !so.starts_with(b"\x7fELF") {
+        return Err(format!("{} is not an ELF shared library", lib.display()));
+    }
+    let bytes = pack(&so).map_err(|e| format!("cannot build the archive: {e}"))?;
+    if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir)
+            .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    }
+    // Write beside the target and rename, so a failed run leaves no half-written FMU.
+    let tmp = out.with_extension("fmu.part");
+    std::fs::write(&tmp, &bytes).map_err(|e| format!("cannot write {}: {e}", tmp.display()))?;
+    std::fs::rename(&tmp, &out).map_err(|e| format!("cannot write {}: {e}", out.display()))?;
+    Ok(())
+}
+
+fn parse_args(args: &[String]) -> Result<(PathBuf, PathBuf), String> {
+    let (mut lib, mut out) = (None, None);
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        let slot = match a.as_str() {
+            "--lib" => &mut lib,
+            "--out" => &mut out,
+            _ => return Err(format!("unknown argument `{a}` ({USAGE})")),
+        };
+        let v = it.next().ok_or_else(|| format!("`{a}` needs a value"))?;
+        if slot.replace(PathBuf::from(v)).is_some() {
+            return Err(format!("`{a}` given twice"));
+        }
+    }
+    match (lib, out) {
+        (Some(l), Some(o)) => Ok((l, o)),
+        _ => Err(format!("--lib and --out are required ({USAGE})")),
+    }
+}
+
+fn pack(so: &[u8]) -> zip::result::ZipResult<Vec<u8>> {
+    let mut zip = ZipWriter::new(std::io::Cursor::new(Vec::new()));
+    let file = SimpleFileOptions::default()
+        .compression_method(CompressionMethod::Deflated)
+        .last_modified_time(DateTime::default());
+    let so_name = format!("binaries/linux64/{MODEL_IDENTIFIER}.so");
+    let doc = documentation();
+    let entries: [(&str, &[u8], u32); 4] = [
+        ("modelDescription.xml", MODEL_DESCRIPTION.as_bytes(), 0o644),
+        (&so_name, so, 0o755),
+        (
+            "resources/default-geometry.json",
+            DEFAULT_GEOMETRY_JSON.as_bytes(),
+            0o644,
+        ),
+        ("documentation/index.html", doc.as_bytes(), 0o644),
+    ];
+    for (name, data, mode) in entries {
+        zip.start_file(name, file.unix_permissions(mode))?;
+        zip.write_all(data)?;
+    }
+    Ok(zip.finish()?.into_inner())
+}
+
+fn esc(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+fn type_name(v: &VarSpec) -> &'static str {
+    match v.ty {
+        Type::Real => "Real",
+        Type::Integer => "Integer",
+        Type::Boolean => "Boolean",
+        Type::String => "String",
+        Type::Enumeration(e) => e,
+    }
+}
+
+fn rows(vars: &[&VarSpec]) -> String {
+    let mut s = String::new();
+    for v in vars {
+        let unit = match (v.unit, v.display_unit) {
+            (Some(u), Some(d)) => format!("{u} (shown in {d})"),
+            (Some(u), None) => u.to_string(),
+            _ => String::new(),
+        };
+        s += &format!(
+            "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            esc(&v.name),
+            type_name(v),
+            esc(&unit),
+            esc(&v.description)
+        );
+    }
+    s
+}
+
+/// A short static page built from the variable table: no scripts, no external links.
+fn documentation() -> String {
+    let vars = table::table(&Geometry::default_model());
+    let inputs: Vec<&VarSpec> = vars
+        .iter()
+        .filter(|v| v.causality == Causality::Input)
+        .collect();
+    let params: Vec<&VarSpec> = vars
+        .iter()
+        .filter(|v| v.causality == Causality::Parameter)
+        .collect();
+    let scalar_outputs: Vec<&VarSpec> = vars
+        .iter()
+        .filter(|v| v.causality == Causality::Output && !v.name.contains('['))
+        .collect();
+    let n_out = vars
+        .iter()
+        .filter(|v| v.causality == Causality::Output)
+        .count();
+    format!(
+        r#"<!DOCTYPE html>
+<html lang="en">
+<head>
+<meta charset="utf-8">
+<title>DualRotorCasing FMU</title>
+<style>body {{ font-family: sans-serif; max-width: 60em; margin: 2em auto; }} td, th {{ border-bottom: 1px solid #ccc; padding: 0.2em 0.5em; text-align: left; vertical-align: top; }} table {{ border-collapse: collapse; }}</style>
+</head>
+<body>
+<h1>DualRotorCasing</h1>
+<p>An FMI 2.0 Co-Simulation FMU of the rub-impact dynamics of a dual-rotor aero-engine: a low-pressure
+and a high-pressure rotor (Timoshenko beams carrying rigid discs) on bearings, inside a flexible
+casing, with a rub law (penalty contact and Coulomb friction) between disc 1 and the casing. The
+FMU integrates the equations of motion with an implicit (HHT / Newmark) method, sub-stepping each
+communication step. GUID <code>{guid}</code>.</p>
+<p>The structure is read from a geometry file: by default <code>resources/default-geometry.json</code>;
+set the parameter <code>model.geometry</code> to use another one (its node and disc counts must match
+the interface). Units are SI.</p>
+<h2>Inputs</h2>
+<table>
+<tr><th>name</th><th>type</th><th>unit</th><th>description</th></tr>
+{inputs}</table>
+<h2>Parameters</h2>
+<p>Tunable parameters (the rub law) may be changed between communication steps; fixed ones only
+before initialization.</p>
+<table>
+<tr><th>name</th><th>type</th><th>unit</th><th>description</th></tr>
+{params}</table>
+<h2>Outputs</h2>
+<p>{n_out} outputs. Per node and disc: <code>lp.node[i].ux|uy|rz</code>, <code>hp.node[i].ux|uy|rz</code>,
+<code>casing.node[i].ux|uy|ax|ay</code>, <code>disc[k].ux|uy|rz</code>, and <code>bearing[j].fx|fy</code>.
+The others:</p>
+<table>
+<tr><th>name</th><th>type</th><th>unit</th><th>description</th></tr>
+{outputs}</table>
+<p>See <code>modelDescription.xml</code> for the complete list with value references.</p>
+</body>
+</html>
+"#,
+        guid = esc(GUID),
+        inputs = rows(&inputs),
+        params = rows(&params),
+        outputs = rows(&scalar_outputs),
+    )
+}
