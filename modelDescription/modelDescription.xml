@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="DualRotorCasing" guid="{d49ad180-a72b-8fe6-f184-828cbeba600d}" description="Rub-impact dynamics of a dual-rotor aero-engine (LP and HP Timoshenko-beam rotors on bearings) with its casing: spool speeds and disc unbalances in; node, disc, bearing and rub responses out" generationTool="DualRotorCasing build.rs" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="DualRotorCasing" guid="{8fbeeb72-174f-436f-381f-ebc9f2c3de32}" description="Rub-impact dynamics of a dual-rotor aero-engine (LP and HP Timoshenko-beam rotors on bearings) with its casing: spool speeds and disc unbalances in; node, disc, bearing and rub responses out" generationTool="DualRotorCasing build.rs" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="DualRotorCasing" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -74,11 +74,11 @@
   <DefaultExperiment startTime="0" stopTime="1.0" stepSize="0.0001"/>
   <ModelVariables>
     <!-- Index 1 -->
-    <ScalarVariable name="lp.speed" valueReference="1" description="LP spool speed about +z (negative: rotation about -z)" causality="input" variability="continuous">
+    <ScalarVariable name="lp.speed" valueReference="1" description="LP spool speed about +z, &gt;= 0 (the LP spin defines +z)" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="rpm" start="0.0"/>
     </ScalarVariable>
     <!-- Index 2 -->
-    <ScalarVariable name="hp.speed" valueReference="2" description="HP spool speed about +z (negative: rotation about -z)" causality="input" variability="continuous">
+    <ScalarVariable name="hp.speed" valueReference="2" description="HP spool speed about +z (negative: counter-rotation)" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="rpm" start="0.0"/>
     </ScalarVariable>
     <!-- Index 3 -->

@@ -81,7 +81,8 @@ def main():
     print("| solver.step (s) | error without contact | order | RMS F_N (N) | RMS F_N at step/4 (N) | RMS difference | spectrum difference |")
     print("|---:|---:|---:|---:|---:|---:|---:|")
     for h, e, o, rms, rms4, dr, ds in rows:
-        print(f"| {h:.2e} | {e:.2e} | {o:.2f} | {rms:.3f} | {rms4:.3f} | {100 * dr:.2f} % | {100 * ds:.2f} % |")
+        order = f"{o:.2f}" if np.isfinite(o) else "-"
+        print(f"| {h:.2e} | {e:.2e} | {order} | {rms:.3f} | {rms4:.3f} | {100 * dr:.2f} % | {100 * ds:.2f} % |")
     print(f"\nlargest step with both rub differences below {100 * MARGIN:g} %: {chosen}")
 
     import matplotlib

@@ -310,7 +310,18 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
     let r = |f: fn(&super::geometry::RubSpec) -> f64, default: f64| rub.map_or(default, f);
 
     // Inputs.
-    for (rotor, name, what) in [(Rotor::Lp, "lp.speed", "LP"), (Rotor::Hp, "hp.speed", "HP")] {
+    for (rotor, name, what) in [
+        (
+            Rotor::Lp,
+            "lp.speed",
+            "LP spool speed about +z, >= 0 (the LP spin defines +z)",
+        ),
+        (
+            Rotor::Hp,
+            "hp.speed",
+            "HP spool speed about +z (negative: counter-rotation)",
+        ),
+    ] {
         b.push(
             name.into(),
             Var::Speed(rotor),
@@ -320,7 +331,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
             Some(Start::Real(0.0)),
             Some("rad/s"),
             Some("rpm"),
-            format!("{what} spool speed about +z (negative: rotation about -z)"),
+            what.to_string(),
         );
     }
     for k in 0..DISCS {
