@@ -32,6 +32,9 @@ pub struct SimConfig {
     pub start_steady: bool,
     /// Whether the rub law acts (if the geometry has a rub pair).
     pub rub_enabled: bool,
+    /// Relative speed change beyond which the effective matrix is refactorised (below it the
+    /// gyroscopic difference is a lagged correction force, see [`crate::solver`]).
+    pub refactor_relative: f64,
 }
 
 impl SimConfig {
@@ -44,6 +47,7 @@ impl SimConfig {
             hht_alpha: 0.0,
             start_steady: false,
             rub_enabled: true,
+            refactor_relative: REFACTOR_RELATIVE,
         }
     }
 }
@@ -53,8 +57,12 @@ pub const DEFAULT_STEP: f64 = 1e-4;
 
 /// Newton iterations allowed per sub-step before the step is refused.
 const NEWTON_MAX_ITER: usize = 40;
-/// Relative speed change beyond which the effective matrix is refactorised.
-const REFACTOR_RELATIVE: f64 = 2e-3;
+/// Default relative speed change beyond which the effective matrix is refactorised. The lagged
+/// gyroscopic correction below it is accurate to about (dOmega / Omega) (omega h)^2 / 2 of the
+/// gyroscopic force, 1e-4 of it for a 5 % change at omega h = 0.06.
+pub const REFACTOR_RELATIVE: f64 = 0.05;
+/// Speed (rad/s) below which the refactorisation threshold stops shrinking.
+const REFACTOR_FLOOR: f64 = 10.0;
 /// Displacement magnitude (m) beyond which a step counts as diverged.
 const DIVERGED_DISPLACEMENT: f64 = 1.0;
 
@@ -534,7 +542,8 @@ impl Simulation {
                 f.h == h
                     && (0..2).all(|r| {
                         let fo = [f.omega_lp, f.omega_hp][r];
-                        (omega1[r] - fo).abs() <= REFACTOR_RELATIVE * fo.abs().max(1.0)
+                        (omega1[r] - fo).abs()
+                            <= self.config.refactor_relative * fo.abs().max(REFACTOR_FLOOR)
                     })
             };
             match self.cache.iter().rposition(near) {

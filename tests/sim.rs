@@ -1,0 +1,56 @@
+//! The simulation core directly: speed ramps with lagged gyroscopic correction against
+//! refactorising at every step; sub-steps that land exactly on the communication points.
+
+use dual_rotor_casing::model::{Dof, Geometry, Structure};
+use dual_rotor_casing::sim::{SimConfig, Simulation};
+
+fn run_up(refactor_relative: f64) -> Vec<f64> {
+    let mut cfg = SimConfig::new(Geometry::default_model());
+    cfg.refactor_relative = refactor_relative;
+    let mut s = Simulation::new(cfg, 0.0, [0.0, 0.0], None).unwrap();
+    // 0 -> 3000 rev/min in 0.3 s, HP at -1.7 x LP.
+    let rate = 3000.0 * std::f64::consts::PI / 30.0 / 0.3;
+    s.set_speeds(0.0, [0.0, 0.0], [rate, -1.7 * rate]);
+    let mut out = Vec::new();
+    for k in 0..300 {
+        s.advance(k as f64 * 1e-3, 1e-3).unwrap();
+        out.push(s.node_value(Structure::Lp, 0, Dof::Ux, 0));
+    }
+    assert!((s.state.omega[0] - rate * 0.3).abs() < 1e-9);
+    out
+}
+
+#[test]
+fn ramp_with_lagged_gyroscopics_matches_refactorising_every_step() {
+    let exact = run_up(0.0);
+    let default = run_up(dual_rotor_casing::sim::REFACTOR_RELATIVE);
+    let amp = exact.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+    let diff = exact
+        .iter()
+        .zip(&default)
+        .fold(0.0_f64, |m, (a, b)| m.max((a - b).abs()));
+    // The correction's error is about (dOmega/Omega)(omega h)^2/2 of the gyroscopic force;
+    // 1e-3 of the amplitude leaves a wide margin.
+    assert!(amp > 1e-6);
+    assert!(
+        diff < 1e-3 * amp,
+        "max difference {diff} against amplitude {amp}"
+    );
+}
+
+#[test]
+fn sub_steps_land_on_the_communication_points() {
+    let mut s = Simulation::new(
+        SimConfig::new(Geometry::default_model()),
+        0.25,
+        [100.0, 170.0],
+        None,
+    )
+    .unwrap();
+    let mut t = 0.25;
+    for h in [3.3e-4, 1e-5, 7.77e-4, 1e-4, 2.5e-3] {
+        s.advance(t, h).unwrap();
+        t += h;
+        assert_eq!(s.time(), t);
+    }
+}
