@@ -8,7 +8,8 @@
 
 use std::fmt;
 
-use faer::{Mat, Side};
+use faer::linalg::matmul::matmul;
+use faer::{Accum, Mat, Par, Side};
 
 use crate::analysis::modal::Speeds;
 use crate::analysis::response::unbalance_response;
@@ -197,6 +198,13 @@ pub struct Simulation {
     q: Mat<f64>,
     /// Free index of each rotor's clamped drive DOF row, as full index (for reactions).
     clamps: [Option<usize>; 2],
+    /// M^-1, to restart the accelerations when the inputs jump.
+    m_inv: Mat<f64>,
+    r0: Mat<f64>,
+    /// Inputs or rub settings changed since the last step: the next step first re-evaluates
+    /// the loads and accelerations at the current time with the new values (inputs are held
+    /// constant from the communication point on, so forces and accelerations jump there).
+    inputs_changed: bool,
 }
 
 fn rotor_index(s: Structure) -> usize {
@@ -357,6 +365,9 @@ impl Simulation {
             p_next: Mat::zeros(m_cols, 1),
             q: Mat::zeros(m_cols, 1),
             clamps,
+            m_inv: Mat::zeros(n, n),
+            r0: Mat::zeros(n, 1),
+            inputs_changed: false,
             config,
             model,
         };
@@ -418,6 +429,8 @@ impl Simulation {
             .llt(Side::Lower)
             .map_err(|_| SimError::BadState("mass matrix not positive definite".into()))?;
         faer::linalg::solvers::Solve::solve_in_place(&llt, rhs.as_mut());
+        self.m_inv = faer::linalg::solvers::DenseSolveCore::inverse(&llt);
+        self.inputs_changed = false;
         self.state.a.copy_from(&rhs);
         self.state.t = t0;
         self.cache.clear();
@@ -534,6 +547,9 @@ impl Simulation {
         let (omega1, accel) = self.speeds_at(t1);
         for (name, v) in [("lp.speed", omega1[0]), ("hp.speed", omega1[1])] {
             check_speed(name, v)?;
+        }
+        if self.inputs_changed {
+            self.restart_loads()?;
         }
         let omega0 = self.state.omega;
         // Refactorise when a speed has moved away from the factorised one.
@@ -702,6 +718,103 @@ impl Simulation {
         Ok(())
     }
 
+    /// Loads, contact forces and accelerations at the current time from the current inputs:
+    /// `M a0 = B p0 - (C + Omega G) v0 - K u0`, after an input or rub setting jumped.
+    fn restart_loads(&mut self) -> Result<(), SimError> {
+        let t0 = self.state.t;
+        let (omega0, accel0) = self.speeds_at(t0);
+        for (name, v) in [("lp.speed", omega0[0]), ("hp.speed", omega0[1])] {
+            check_speed(name, v)?;
+        }
+        self.state.omega = omega0;
+        let mut p = std::mem::replace(&mut self.state.p, Mat::new());
+        self.fill_loads(&mut p, t0, self.state.phi, omega0, accel0);
+        self.state.p = p;
+        self.state.rub = RubState::default();
+        if let Some(rd) = &self.rub_dofs {
+            for j in 0..5 {
+                self.state.p[(rd.col + j, 0)] = 0.0;
+            }
+        }
+        if let Some(g) = self.contact_at_state() {
+            let col = self
+                .rub_dofs
+                .as_ref()
+                .expect("contact needs a rub pair")
+                .col;
+            for j in 0..5 {
+                self.state.p[(col + j, 0)] = g.force[j];
+            }
+            self.state.rub = g;
+        }
+        let st = &self.state;
+        let m = &self.model;
+        matmul(
+            self.r0.as_mut(),
+            Accum::Replace,
+            self.b.as_ref(),
+            st.p.as_ref(),
+            1.0,
+            Par::Seq,
+        );
+        matmul(
+            self.r0.as_mut(),
+            Accum::Add,
+            m.c.as_ref(),
+            st.v.as_ref(),
+            -1.0,
+            Par::Seq,
+        );
+        matmul(
+            self.r0.as_mut(),
+            Accum::Add,
+            m.g_lp.as_ref(),
+            st.v.as_ref(),
+            -omega0[0],
+            Par::Seq,
+        );
+        matmul(
+            self.r0.as_mut(),
+            Accum::Add,
+            m.g_hp.as_ref(),
+            st.v.as_ref(),
+            -omega0[1],
+            Par::Seq,
+        );
+        matmul(
+            self.r0.as_mut(),
+            Accum::Add,
+            m.k.as_ref(),
+            st.u.as_ref(),
+            -1.0,
+            Par::Seq,
+        );
+        matmul(
+            self.state.a.as_mut(),
+            Accum::Replace,
+            self.m_inv.as_ref(),
+            self.r0.as_ref(),
+            1.0,
+            Par::Seq,
+        );
+        self.inputs_changed = false;
+        Ok(())
+    }
+
+    /// Mark that inputs or rub settings changed outside [`Self::set_speeds`] and friends (for
+    /// example a direct write to `rub`), so the next step restarts the loads.
+    pub fn mark_inputs_changed(&mut self) {
+        self.inputs_changed = true;
+    }
+
+    /// Set disc k's unbalance (kg m) from time t on.
+    pub fn set_unbalance(&mut self, k: usize, t: f64, u: f64) {
+        self.inputs.unbalance[k] = u;
+        self.inputs.unbalance_rate[k] = 0.0;
+        self.inputs.unbalance_t_set[k] = t;
+        self.inputs_changed = true;
+    }
+
     pub fn time(&self) -> f64 {
         self.state.t
     }
@@ -711,6 +824,7 @@ impl Simulation {
         self.inputs.speed = speed;
         self.inputs.speed_rate = rate;
         self.inputs.t_set = t;
+        self.inputs_changed = true;
     }
 
     /// Let disc k's unbalance change at `rate` (kg m/s) from time t on, from its value at t.
@@ -720,6 +834,7 @@ impl Simulation {
             (i.unbalance[k] + i.unbalance_rate[k] * (t - i.unbalance_t_set[k])).max(0.0);
         i.unbalance_rate[k] = rate;
         i.unbalance_t_set[k] = t;
+        self.inputs_changed = true;
     }
 
     /// Free DOF value of u, v or a (`which` 0, 1, 2) at a node, 0 where the DOF does not exist or
@@ -827,6 +942,7 @@ impl Simulation {
             l.offset[0],
             l.offset[1],
             l.regularisation,
+            f64::from(u8::from(self.inputs_changed)),
         ]);
         out
     }
@@ -836,7 +952,7 @@ impl Simulation {
         let n = self.model.n();
         let m = self.b.ncols();
         let nd = self.model.discs.len();
-        let want = 5 + 3 * n + m + 5 + 3 * nd + 7;
+        let want = 5 + 3 * n + m + 5 + 3 * nd + 8;
         if x.len() != want {
             return Err(SimError::BadState(format!(
                 "{} numbers, expected {want}",
@@ -881,6 +997,7 @@ impl Simulation {
             disc_radius: self.rub.law.disc_radius,
             regularisation: next(),
         };
+        let changed = next() != 0.0;
         if law.stiffness < 0.0
             || law.friction < 0.0
             || law.clearance <= 0.0
@@ -916,6 +1033,7 @@ impl Simulation {
             law,
         };
         self.state.rub = self.contact_at_state().unwrap_or_default();
+        self.inputs_changed = changed;
         Ok(())
     }
 }

@@ -54,3 +54,25 @@ fn sub_steps_land_on_the_communication_points() {
         assert_eq!(s.time(), t);
     }
 }
+
+#[test]
+fn a_speed_set_at_a_communication_point_holds_over_the_step() {
+    // FMI 2.0 holds an input constant over a step: after a jump from w to 2w at t = 0.1 s the
+    // spool angle grows by exactly 2w per second from then on.
+    let w = 314.159;
+    let mut s = Simulation::new(
+        SimConfig::new(Geometry::default_model()),
+        0.0,
+        [w, -1.7 * w],
+        None,
+    )
+    .unwrap();
+    for k in 0..100 {
+        s.advance(k as f64 * 1e-3, 1e-3).unwrap();
+    }
+    let phi = s.state.phi;
+    s.set_speeds(0.1, [2.0 * w, -3.4 * w], [0.0, 0.0]);
+    s.advance(0.1, 1e-3).unwrap();
+    assert!((s.state.phi[0] - phi[0] - 2.0 * w * 1e-3).abs() < 1e-12);
+    assert!((s.state.phi[1] - phi[1] + 3.4 * w * 1e-3).abs() < 1e-12);
+}

@@ -473,7 +473,8 @@ impl Instance {
                 sim.set_speeds(t, speed, rate);
             }
             (Var::Unbalance(k), Value::Real(x)) => {
-                sim.inputs.unbalance[k] = *x;
+                self.rates[2 + k] = 0.0;
+                sim.set_unbalance(k, t, *x);
             }
             (Var::RubEnabled, Value::Boolean(b)) => sim.rub.enabled = *b && sim.model.rub.is_some(),
             (Var::RubStiffness, Value::Real(x)) => sim.rub.law.stiffness = *x,
@@ -483,6 +484,7 @@ impl Instance {
             (Var::RubRegularisation, Value::Real(x)) => sim.rub.law.regularisation = *x,
             _ => {}
         }
+        sim.mark_inputs_changed();
     }
 
     /// fmi2SetRealInputDerivatives for one input (order 1 only).

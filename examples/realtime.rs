@@ -1,0 +1,136 @@
+//! Real-time factor of the Table 2 case (LP 3000 rev/min, HP = -1.7 x LP, default parameters)
+//! through the public `Simulation` API, on one thread, with and without the rub law.
+//!
+//! Usage: `realtime [SECONDS] [--steady]` (default 5 s of simulated time, started from rest;
+//! `--steady` starts from the linear steady unbalance response instead). The communication step
+//! is 1e-3 s, as an FMU master would call `doStep`; the internal step is the default
+//! `solver.step`. The real-time factor is simulated seconds / wall seconds of the `advance`
+//! calls (building the model and the first factorisation are timed separately).
+//!
+//! The two cases advance in alternating blocks of 0.1 s of simulated time, each block timed on
+//! its own, so that both see the same machine load and their ratio is a fair one.
+
+use std::error::Error;
+use std::time::{Duration, Instant};
+
+use dual_rotor_casing::model::Geometry;
+use dual_rotor_casing::sim::{SimConfig, Simulation};
+
+/// LP speed of the Table 2 case: 3000 rev/min in rad/s.
+const LP_SPEED: f64 = 3000.0 * std::f64::consts::PI / 30.0;
+/// HP / LP speed ratio of the Table 2 case.
+const ETA: f64 = -1.7;
+/// Communication step (s).
+const COMM_STEP: f64 = 1e-3;
+/// Communication points per timed block.
+const BLOCK: usize = 100;
+
+struct Case {
+    rub: bool,
+    sim: Simulation,
+    build: Duration,
+    wall: Duration,
+    comm_in_contact: usize,
+    max_normal_force: f64,
+}
+
+impl Case {
+    fn new(rub: bool, steady: bool) -> Result<Self, Box<dyn Error>> {
+        let mut config = SimConfig::new(Geometry::default_model());
+        config.rub_enabled = rub;
+        config.start_steady = steady;
+        let start = Instant::now();
+        let sim = Simulation::new(config, 0.0, [LP_SPEED, ETA * LP_SPEED], None)?;
+        Ok(Case {
+            rub,
+            sim,
+            build: start.elapsed(),
+            wall: Duration::ZERO,
+            comm_in_contact: 0,
+            max_normal_force: 0.0,
+        })
+    }
+
+    /// Advance communication points `k0..k1`, adding their wall time.
+    fn advance(&mut self, k0: usize, k1: usize) -> Result<(), Box<dyn Error>> {
+        let start = Instant::now();
+        for k in k0..k1 {
+            self.sim.advance(k as f64 * COMM_STEP, COMM_STEP)?;
+            let g = self.sim.rub_state();
+            self.comm_in_contact += usize::from(g.in_contact);
+            self.max_normal_force = self.max_normal_force.max(g.normal_force.abs());
+        }
+        self.wall += start.elapsed();
+        Ok(())
+    }
+}
+
+fn main() -> Result<(), Box<dyn Error>> {
+    let mut seconds = 5.0;
+    let mut steady = false;
+    for arg in std::env::args().skip(1) {
+        match arg.as_str() {
+            "--steady" => steady = true,
+            "-h" | "--help" => {
+                println!("usage: realtime [SECONDS] [--steady]");
+                return Ok(());
+            }
+            s => {
+                seconds = s
+                    .parse::<f64>()
+                    .ok()
+                    .filter(|v| v.is_finite() && *v > 0.0)
+                    .ok_or_else(|| format!("SECONDS must be a number > 0, got `{s}`"))?;
+            }
+        }
+    }
+    let mut cases = [Case::new(false, steady)?, Case::new(true, steady)?];
+    let step = cases[0].sim.config.step;
+    // The same sub-step count as `Simulation::advance`.
+    let nsub = ((COMM_STEP / step) - 1e-9).ceil().max(1.0) as usize;
+    let comm_points = ((seconds / COMM_STEP).round() as usize).max(1);
+    let simulated = comm_points as f64 * COMM_STEP;
+    let internal_steps = comm_points * nsub;
+
+    for (b, k0) in (0..comm_points).step_by(BLOCK).enumerate() {
+        let k1 = (k0 + BLOCK).min(comm_points);
+        // Alternate which case goes first.
+        let order = if b % 2 == 0 { [0, 1] } else { [1, 0] };
+        for i in order {
+            cases[i].advance(k0, k1)?;
+        }
+    }
+
+    println!(
+        "Table 2 case: LP {LP_SPEED:.3} rad/s, HP {:.3} rad/s, {simulated} s simulated from {}, \
+         communication step {COMM_STEP} s, internal step {step} s, one thread",
+        ETA * LP_SPEED,
+        if steady { "the steady state" } else { "rest" },
+    );
+    println!(
+        "case       build_s    wall_s  rt_factor     steps  us_per_step   contact_%   max_normal_N"
+    );
+    for c in &cases {
+        let wall = c.wall.as_secs_f64();
+        println!(
+            "{:<8} {:>9.4} {:>9.3} {:>10.2} {:>9} {:>12.3} {:>11.1} {:>14.3}",
+            if c.rub { "rub" } else { "no-rub" },
+            c.build.as_secs_f64(),
+            wall,
+            simulated / wall,
+            internal_steps,
+            wall / internal_steps as f64 * 1e6,
+            100.0 * c.comm_in_contact as f64 / comm_points as f64,
+            c.max_normal_force,
+        );
+    }
+    println!(
+        "rub / no-rub time per internal step: {:.3}",
+        cases[1].wall.as_secs_f64() / cases[0].wall.as_secs_f64()
+    );
+    println!(
+        "(contact_% is the share of communication points in contact; the cases ran in \
+         alternating blocks of {BLOCK} communication steps)"
+    );
+    Ok(())
+}
