@@ -674,12 +674,14 @@ impl Simulation {
                 p1[(rd.col + j, 0)] = g.force[j];
             }
             // u1 = u_lin + (1 + alpha) S^-1 B_c g.
-            for i in 0..self.model.n() {
-                let mut acc = 0.0;
-                for j in 0..5 {
-                    acc += f.pb[(i, rd.col + j)] * g.force[j];
+            let out = self.ws.u_lin.col_as_slice_mut(0);
+            for j in 0..5 {
+                let gj = (1.0 + alpha) * g.force[j];
+                if gj != 0.0 {
+                    for (o, p) in out.iter_mut().zip(f.pb.col_as_slice(rd.col + j)) {
+                        *o += p * gj;
+                    }
                 }
-                self.ws.u_lin[(i, 0)] += (1.0 + alpha) * acc;
             }
             rub_state = g;
         } else if let Some(rd) = &self.rub_dofs {
@@ -691,8 +693,7 @@ impl Simulation {
         // Commit after the divergence check, so a failed step leaves the state untouched.
         let mut max_u: f64 = 0.0;
         let mut finite = true;
-        for i in 0..self.model.n() {
-            let u = self.ws.u_lin[(i, 0)];
+        for &u in self.ws.u_lin.col_as_slice(0) {
             finite &= u.is_finite();
             max_u = max_u.max(u.abs());
         }
@@ -703,12 +704,25 @@ impl Simulation {
                 max_displacement: max_u,
             });
         }
-        for i in 0..self.model.n() {
-            let u1 = self.ws.u_lin[(i, 0)];
-            let a1 = c0 * (u1 - self.ws.ut[(i, 0)]);
-            self.state.u[(i, 0)] = u1;
-            self.state.a[(i, 0)] = a1;
-            self.state.v[(i, 0)] = self.ws.vt[(i, 0)] + gamma * h * a1;
+        {
+            let (ul, ut, vt) = (
+                self.ws.u_lin.col_as_slice(0),
+                self.ws.ut.col_as_slice(0),
+                self.ws.vt.col_as_slice(0),
+            );
+            let u = self.state.u.col_as_slice_mut(0);
+            u.copy_from_slice(ul);
+            let a = self.state.a.col_as_slice_mut(0);
+            for i in 0..ul.len() {
+                a[i] = c0 * (ul[i] - ut[i]);
+            }
+            let (a, v) = (
+                self.state.a.col_as_slice(0),
+                self.state.v.col_as_slice_mut(0),
+            );
+            for i in 0..ul.len() {
+                v[i] = vt[i] + gamma * h * a[i];
+            }
         }
         self.p_next = std::mem::replace(&mut self.state.p, p1);
         self.state.t = t1;

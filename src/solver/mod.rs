@@ -9,15 +9,20 @@
 //! unconditionally stable; alpha < 0 damps the highest frequencies.
 //!
 //! Written for u1 with `c0 = 1 / (beta h^2)`, `c1 = gamma / (beta h)`, predictors
-//! `ut = u0 + h v0 + h^2 (1/2 - beta) a0`, `vt = v0 + h (1 - gamma) a0`:
-//! `S u1 = M (c0 ut) + D ((1 + alpha)(c1 ut - vt) + alpha v0) + K (alpha u0) + B q`,
-//! `S = c0 M + (1 + alpha)(c1 D + K)`, `q = (1 + alpha) p1 - alpha p0`.
-//! A [`Factorization`] holds `S^-1 [M D K]` and `S^-1 B` for one step size and one pair of
-//! speeds, so a step costs two or three dense products and no solve.
+//! `ut = u0 + h v0 + h^2 (1/2 - beta) a0`, `vt = v0 + h (1 - gamma) a0`, the effective matrix
+//! `S = c0 M + (1 + alpha)(c1 D + K)` and `q = (1 + alpha) p1 - alpha p0`, the step is
+//! `u1 = ut - S^-1 (K x + D y) + S^-1 B q` with `x = (1 + alpha) ut - alpha u0` and
+//! `y = (1 + alpha) vt - alpha v0`.
+//! A [`Factorization`] holds, for one step size and one pair of speeds, the LU factors of S in
+//! a bandwidth-reducing order (reverse Cuthill-McKee; the assembled matrices are sparse and,
+//! so ordered, banded) and `S^-1 B`. A step is then a sparse product and two banded triangular
+//! solves: no dense n x n work and no allocation.
 
-use faer::linalg::matmul::matmul;
-use faer::linalg::solvers::DenseSolveCore;
-use faer::{Accum, Mat, Par};
+pub mod band;
+
+use faer::Mat;
+
+use band::{BandLu, Csr, reverse_cuthill_mckee};
 
 /// Integrator settings.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -46,18 +51,23 @@ pub struct LinearSystem<'a> {
     pub b: &'a Mat<f64>,
 }
 
-/// `S^-1` applied to the system matrices, for one step size and one pair of speeds.
+/// The factorised effective matrix for one step size and one pair of speeds.
 #[derive(Debug, Clone)]
 pub struct Factorization {
     pub h: f64,
     pub omega_lp: f64,
     pub omega_hp: f64,
-    /// `[S^-1 M, S^-1 D, S^-1 K]`, n x 3n (the K block is unused when alpha = 0).
-    pub p: Mat<f64>,
+    /// `perm[new] = old` and its inverse.
+    perm: Vec<usize>,
+    pos: Vec<usize>,
+    lu: BandLu,
+    k: Csr,
+    /// `D = C + Omega_L G_LP + Omega_H G_HP` at the factorised speeds.
+    d: Csr,
+    g_lp: Csr,
+    g_hp: Csr,
     /// `S^-1 B`, n x m.
     pub pb: Mat<f64>,
-    /// `S^-1`, for corrections.
-    pub s_inv: Mat<f64>,
 }
 
 impl Factorization {
@@ -76,89 +86,109 @@ impl Factorization {
         let d = |i: usize, j: usize| {
             sys.c[(i, j)] + omega_lp * sys.g_lp[(i, j)] + omega_hp * sys.g_hp[(i, j)]
         };
-        let s = Mat::from_fn(n, n, |i, j| {
-            c0 * sys.m[(i, j)] + a1 * (c1 * d(i, j) + sys.k[(i, j)])
-        });
-        let lu = s.partial_piv_lu();
-        let s_inv = lu.inverse();
-        if s_inv.as_ref().norm_max().is_nan() || !s_inv.as_ref().norm_max().is_finite() {
+        let s = |i: usize, j: usize| c0 * sys.m[(i, j)] + a1 * (c1 * d(i, j) + sys.k[(i, j)]);
+        let nz = |a: &Mat<f64>, i: usize, j: usize| a[(i, j)] != 0.0 || a[(j, i)] != 0.0;
+        let any = |i: usize, j: usize| {
+            nz(sys.m, i, j)
+                || nz(sys.k, i, j)
+                || nz(sys.c, i, j)
+                || nz(sys.g_lp, i, j)
+                || nz(sys.g_hp, i, j)
+        };
+        let adj: Vec<Vec<usize>> = (0..n)
+            .map(|i| (0..n).filter(|&j| j != i && any(i, j)).collect())
+            .collect();
+        let perm = reverse_cuthill_mckee(&adj);
+        let mut pos = vec![0; n];
+        for (new, &old) in perm.iter().enumerate() {
+            pos[old] = new;
+        }
+        let b = (0..n)
+            .flat_map(|i| adj[i].iter().map(move |&j| (i, j)))
+            .map(|(i, j)| pos[i].abs_diff(pos[j]))
+            .max()
+            .unwrap_or(0);
+        let lu = BandLu::factor(n, b, |i, j| s(perm[i], perm[j]))?;
+        let csr = |a: &Mat<f64>| Csr::from_fn(n, n, |i, j| a[(i, j)] != 0.0, |i, j| a[(i, j)]);
+        let d_pattern = |i: usize, j: usize| {
+            sys.c[(i, j)] != 0.0 || sys.g_lp[(i, j)] != 0.0 || sys.g_hp[(i, j)] != 0.0
+        };
+        let mut pb = Mat::zeros(n, sys.b.ncols());
+        let mut col = vec![0.0; n];
+        for c in 0..sys.b.ncols() {
+            for (new, &old) in perm.iter().enumerate() {
+                col[new] = sys.b[(old, c)];
+            }
+            lu.solve_in_place(&mut col);
+            for (new, &old) in perm.iter().enumerate() {
+                pb[(old, c)] = col[new];
+            }
+        }
+        if pb.as_ref().norm_max().is_nan() {
             return None;
         }
-        let rhs = Mat::from_fn(n, 3 * n, |i, j| match j / n {
-            0 => sys.m[(i, j)],
-            1 => d(i, j - n),
-            _ => sys.k[(i, j - 2 * n)],
-        });
-        let mut p = Mat::zeros(n, 3 * n);
-        matmul(
-            p.as_mut(),
-            Accum::Replace,
-            s_inv.as_ref(),
-            rhs.as_ref(),
-            1.0,
-            Par::Seq,
-        );
-        let mut pb = Mat::zeros(n, sys.b.ncols());
-        matmul(
-            pb.as_mut(),
-            Accum::Replace,
-            s_inv.as_ref(),
-            sys.b.as_ref(),
-            1.0,
-            Par::Seq,
-        );
         Some(Self {
             h,
             omega_lp,
             omega_hp,
-            p,
+            perm,
+            pos,
+            lu,
+            k: csr(sys.k),
+            d: Csr::from_fn(n, n, d_pattern, d),
+            g_lp: csr(sys.g_lp),
+            g_hp: csr(sys.g_hp),
             pb,
-            s_inv,
         })
     }
 
     pub fn matches(&self, h: f64, omega_lp: f64, omega_hp: f64) -> bool {
         self.h == h && self.omega_lp == omega_lp && self.omega_hp == omega_hp
     }
+
+    /// Half-bandwidth of S in the reordered numbering.
+    pub fn bandwidth(&self) -> usize {
+        self.lu.b
+    }
 }
 
 /// Preallocated vectors for one step.
 #[derive(Debug, Clone)]
 pub struct Workspace {
-    /// Stacked `[c0 ut; (1+alpha)(c1 ut - vt) + alpha v0; alpha u0]`, 3n x 1.
-    pub stacked: Mat<f64>,
     pub ut: Mat<f64>,
     pub vt: Mat<f64>,
     /// The part of u1 that does not depend on the contact forces.
     pub u_lin: Mat<f64>,
-    /// Gyroscopic correction force and its image under S^-1.
-    pub corr: Mat<f64>,
-    pub corr_tmp: Mat<f64>,
-    pub vest: Mat<f64>,
+    x: Vec<f64>,
+    y: Vec<f64>,
+    w: Vec<f64>,
+    z: Vec<f64>,
+    corr: Vec<f64>,
 }
 
 impl Workspace {
     pub fn new(n: usize) -> Self {
         let z = || Mat::zeros(n, 1);
         Self {
-            stacked: Mat::zeros(3 * n, 1),
             ut: z(),
             vt: z(),
             u_lin: z(),
-            corr: z(),
-            corr_tmp: z(),
-            vest: z(),
+            x: vec![0.0; n],
+            y: vec![0.0; n],
+            w: vec![0.0; n],
+            z: vec![0.0; n],
+            corr: vec![0.0; n],
         }
     }
 }
 
-/// `u_lin = S^-1 (M (c0 ut) + D (...) + K (alpha u0) + B q)` for the factorised speeds, plus the
-/// lagged gyroscopic correction when the actual speeds differ from the factorised ones:
-/// `-(1 + alpha) dD1 v_est + alpha dD0 v0` with `v_est = v0 + h a0` (the error of this
-/// correction is second order in h times the relative speed difference).
+/// `u_lin = ut - S^-1 (K x + D y) + S^-1 B q` for the factorised speeds, plus the lagged
+/// gyroscopic correction `S^-1 (-(1 + alpha) dD1 v_est + alpha dD0 v0)`, `v_est = v0 + h a0`,
+/// when the actual speeds differ from the factorised ones (its error is second order in h
+/// times the relative speed difference).
 #[allow(clippy::too_many_arguments)]
 pub fn linear_predictor(
-    sys: &LinearSystem<'_>,
+    _sys: &LinearSystem<'_>,
     f: &Factorization,
     hht: Hht,
     ws: &mut Workspace,
@@ -172,66 +202,53 @@ pub fn linear_predictor(
     let n = u0.nrows();
     let h = f.h;
     let (beta, gamma, alpha) = (hht.beta(), hht.gamma(), hht.alpha);
-    let (c0, c1) = (1.0 / (beta * h * h), gamma / (beta * h));
-    for i in 0..n {
-        let ut = u0[(i, 0)] + h * v0[(i, 0)] + h * h * (0.5 - beta) * a0[(i, 0)];
-        let vt = v0[(i, 0)] + h * (1.0 - gamma) * a0[(i, 0)];
-        ws.ut[(i, 0)] = ut;
-        ws.vt[(i, 0)] = vt;
-        ws.stacked[(i, 0)] = c0 * ut;
-        ws.stacked[(n + i, 0)] = (1.0 + alpha) * (c1 * ut - vt) + alpha * v0[(i, 0)];
-        ws.stacked[(2 * n + i, 0)] = alpha * u0[(i, 0)];
+    // Plain slices: element access through the matrix type costs more than the arithmetic.
+    let (u0, v0, a0) = (u0.col_as_slice(0), v0.col_as_slice(0), a0.col_as_slice(0));
+    {
+        let ut_s = ws.ut.col_as_slice_mut(0);
+        let vt_s = ws.vt.col_as_slice_mut(0);
+        for i in 0..n {
+            let (u, v, a) = (u0[i], v0[i], a0[i]);
+            let ut = u + h * v + h * h * (0.5 - beta) * a;
+            let vt = v + h * (1.0 - gamma) * a;
+            ut_s[i] = ut;
+            vt_s[i] = vt;
+            ws.x[i] = (1.0 + alpha) * ut - alpha * u;
+            ws.y[i] = (1.0 + alpha) * vt - alpha * v;
+            ws.w[i] = 0.0;
+        }
     }
-    let cols = if alpha == 0.0 { 2 * n } else { 3 * n };
-    matmul(
-        ws.u_lin.as_mut(),
-        Accum::Replace,
-        f.p.as_ref().subcols(0, cols),
-        ws.stacked.as_ref().subrows(0, cols),
-        1.0,
-        Par::Seq,
-    );
-    matmul(
-        ws.u_lin.as_mut(),
-        Accum::Add,
-        f.pb.as_ref(),
-        q.as_ref(),
-        1.0,
-        Par::Seq,
-    );
-
+    f.k.mul_add(&ws.x, 1.0, &mut ws.w);
+    f.d.mul_add(&ws.y, 1.0, &mut ws.w);
     let d_lp = (speeds1.0 - f.omega_lp, speeds0.0 - f.omega_lp);
     let d_hp = (speeds1.1 - f.omega_hp, speeds0.1 - f.omega_hp);
-    if d_lp != (0.0, 0.0) || d_hp != (0.0, 0.0) {
+    for (g, (d1, d0)) in [(&f.g_lp, d_lp), (&f.g_hp, d_hp)] {
+        if (d1, d0) == (0.0, 0.0) {
+            continue;
+        }
+        // w -= correction force, i.e. w += G ((1 + alpha) d1 v_est - alpha d0 v0).
         for i in 0..n {
-            ws.vest[(i, 0)] = v0[(i, 0)] + h * a0[(i, 0)];
+            let vest = v0[i] + h * a0[i];
+            ws.corr[i] = (1.0 + alpha) * d1 * vest - alpha * d0 * v0[i];
         }
-        ws.corr.fill(0.0);
-        for (g, (d1, d0)) in [(sys.g_lp, d_lp), (sys.g_hp, d_hp)] {
-            if (d1, d0) == (0.0, 0.0) {
-                continue;
+        g.mul_add(&ws.corr, 1.0, &mut ws.w);
+    }
+    for (new, &old) in f.perm.iter().enumerate() {
+        ws.z[new] = ws.w[old];
+    }
+    f.lu.solve_in_place(&mut ws.z);
+    let ut_s = ws.ut.col_as_slice(0);
+    let out = ws.u_lin.col_as_slice_mut(0);
+    for i in 0..n {
+        out[i] = ut_s[i] - ws.z[f.pos[i]];
+    }
+    for c in 0..q.nrows() {
+        let qc = q[(c, 0)];
+        if qc != 0.0 {
+            for (o, p) in out.iter_mut().zip(f.pb.col_as_slice(c)) {
+                *o += p * qc;
             }
-            for i in 0..n {
-                ws.corr_tmp[(i, 0)] =
-                    -(1.0 + alpha) * d1 * ws.vest[(i, 0)] + alpha * d0 * v0[(i, 0)];
-            }
-            matmul(
-                ws.corr.as_mut(),
-                Accum::Add,
-                g.as_ref(),
-                ws.corr_tmp.as_ref(),
-                1.0,
-                Par::Seq,
-            );
         }
-        matmul(
-            ws.u_lin.as_mut(),
-            Accum::Add,
-            f.s_inv.as_ref(),
-            ws.corr.as_ref(),
-            1.0,
-            Par::Seq,
-        );
     }
 }
 

@@ -1,0 +1,246 @@
+//! Sparse and banded kernels for the integrator: a reverse Cuthill-McKee ordering, compressed
+//! sparse rows, and an LU factorisation of a banded matrix without pivoting.
+//!
+//! No pivoting is safe here: the effective matrix `c0 M + (1 + alpha)(c1 (C + Omega G) + K)`
+//! has a positive definite symmetric part (M, C, K) and a skew part (the gyroscopic G) that is
+//! small against `c0 M`, and Gaussian elimination without pivoting is stable for such matrices
+//! (Golub, Van Loan, "Matrix Computations", 4th ed., section 4.4). A pivot that is not positive
+//! relative to the diagonal still makes the factorisation fail rather than return garbage.
+
+/// Reverse Cuthill-McKee ordering of a symmetric pattern: `perm[new] = old`.
+pub fn reverse_cuthill_mckee(adj: &[Vec<usize>]) -> Vec<usize> {
+    let n = adj.len();
+    let mut seen = vec![false; n];
+    let mut order = Vec::with_capacity(n);
+    while order.len() < n {
+        // Start each component at a node of least degree.
+        let start = (0..n)
+            .filter(|&i| !seen[i])
+            .min_by_key(|&i| adj[i].len())
+            .unwrap();
+        seen[start] = true;
+        let mut head = order.len();
+        order.push(start);
+        while head < order.len() {
+            let v = order[head];
+            head += 1;
+            let mut next: Vec<usize> = adj[v].iter().copied().filter(|&w| !seen[w]).collect();
+            next.sort_by_key(|&w| adj[w].len());
+            for w in next {
+                seen[w] = true;
+                order.push(w);
+            }
+        }
+    }
+    order.reverse();
+    order
+}
+
+/// Compressed sparse rows.
+#[derive(Debug, Clone)]
+pub struct Csr {
+    pub row_ptr: Vec<usize>,
+    pub col: Vec<usize>,
+    pub val: Vec<f64>,
+}
+
+impl Csr {
+    /// The pattern of the entries where `keep(i, j)`, values from `value(i, j)`.
+    pub fn from_fn(
+        n: usize,
+        m: usize,
+        keep: impl Fn(usize, usize) -> bool,
+        value: impl Fn(usize, usize) -> f64,
+    ) -> Self {
+        let mut row_ptr = Vec::with_capacity(n + 1);
+        let mut col = Vec::new();
+        let mut val = Vec::new();
+        row_ptr.push(0);
+        for i in 0..n {
+            for j in 0..m {
+                if keep(i, j) {
+                    col.push(j);
+                    val.push(value(i, j));
+                }
+            }
+            row_ptr.push(col.len());
+        }
+        Self { row_ptr, col, val }
+    }
+
+    /// Refill the values on the same pattern.
+    pub fn refill(&mut self, value: impl Fn(usize, usize) -> f64) {
+        for i in 0..self.row_ptr.len() - 1 {
+            for k in self.row_ptr[i]..self.row_ptr[i + 1] {
+                self.val[k] = value(i, self.col[k]);
+            }
+        }
+    }
+
+    /// `y += scale * A x`.
+    pub fn mul_add(&self, x: &[f64], scale: f64, y: &mut [f64]) {
+        for (i, yi) in y.iter_mut().enumerate() {
+            let (a, b) = (self.row_ptr[i], self.row_ptr[i + 1]);
+            let (cols, vals) = (&self.col[a..b], &self.val[a..b]);
+            let mut acc = [0.0; 4];
+            let chunks = cols.len() / 4;
+            for k in 0..chunks {
+                for l in 0..4 {
+                    acc[l] += vals[4 * k + l] * x[cols[4 * k + l]];
+                }
+            }
+            let mut s = (acc[0] + acc[1]) + (acc[2] + acc[3]);
+            for k in 4 * chunks..cols.len() {
+                s += vals[k] * x[cols[k]];
+            }
+            *yi += scale * s;
+        }
+    }
+}
+
+/// LU factors of a banded matrix with half-bandwidth `b`, row-major band storage.
+#[derive(Debug, Clone)]
+pub struct BandLu {
+    pub n: usize,
+    pub b: usize,
+    /// Row i holds columns i - b ..= i + b at offsets 0 ..= 2b.
+    data: Vec<f64>,
+}
+
+impl BandLu {
+    fn w(&self) -> usize {
+        2 * self.b + 1
+    }
+
+    /// Factor the matrix with entries `a(i, j)` (zero outside the band). `None` if a pivot is
+    /// not positive enough to trust elimination without pivoting.
+    pub fn factor(n: usize, b: usize, a: impl Fn(usize, usize) -> f64) -> Option<Self> {
+        let w = 2 * b + 1;
+        let mut data = vec![0.0; n * w];
+        for i in 0..n {
+            for j in i.saturating_sub(b)..(i + b + 1).min(n) {
+                data[i * w + j + b - i] = a(i, j);
+            }
+        }
+        let diag: Vec<f64> = (0..n).map(|i| data[i * w + b]).collect();
+        for k in 0..n {
+            let pivot = data[k * w + b];
+            if !(pivot.is_finite() && pivot > 1e-12 * diag[k].abs()) {
+                return None;
+            }
+            for i in k + 1..(k + b + 1).min(n) {
+                let ik = i * w + k + b - i;
+                let l = data[ik] / pivot;
+                if l == 0.0 {
+                    continue;
+                }
+                data[ik] = l;
+                for j in k + 1..(k + b + 1).min(n) {
+                    data[i * w + j + b - i] -= l * data[k * w + j + b - k];
+                }
+            }
+        }
+        Some(Self { n, b, data })
+    }
+
+    /// Solve `A x = r` in place.
+    pub fn solve_in_place(&self, x: &mut [f64]) {
+        let (n, b, w) = (self.n, self.b, self.w());
+        for i in 0..n {
+            let row = &self.data[i * w..(i + 1) * w];
+            let j0 = i.saturating_sub(b);
+            let s = dot(&row[j0 + b - i..b], &x[j0..i]);
+            x[i] -= s;
+        }
+        for i in (0..n).rev() {
+            let row = &self.data[i * w..(i + 1) * w];
+            let j1 = (i + b + 1).min(n);
+            let s = dot(&row[b + 1..b + 1 + (j1 - i - 1)], &x[i + 1..j1]);
+            x[i] = (x[i] - s) / row[b];
+        }
+    }
+}
+
+/// Dot product with four independent partial sums, so the additions pipeline.
+#[inline]
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let n = a.len().min(b.len());
+    let (a, b) = (&a[..n], &b[..n]);
+    let mut acc = [0.0; 4];
+    let chunks = n / 4;
+    for k in 0..chunks {
+        let (x, y) = (&a[4 * k..4 * k + 4], &b[4 * k..4 * k + 4]);
+        for l in 0..4 {
+            acc[l] += x[l] * y[l];
+        }
+    }
+    let mut s = (acc[0] + acc[1]) + (acc[2] + acc[3]);
+    for k in 4 * chunks..n {
+        s += a[k] * b[k];
+    }
+    s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn band_lu_solves_a_banded_system() {
+        let n = 30;
+        let b = 3;
+        let a = |i: usize, j: usize| {
+            let d = i.abs_diff(j);
+            if d > b {
+                0.0
+            } else if d == 0 {
+                10.0 + i as f64 * 0.1
+            } else if j > i {
+                1.0 / (d as f64) + 0.3
+            } else {
+                1.0 / (d as f64) - 0.3
+            }
+        };
+        let lu = BandLu::factor(n, b, a).unwrap();
+        let x_true: Vec<f64> = (0..n).map(|i| (i as f64 * 0.37).sin()).collect();
+        let mut r: Vec<f64> = (0..n)
+            .map(|i| (0..n).map(|j| a(i, j) * x_true[j]).sum())
+            .collect();
+        lu.solve_in_place(&mut r);
+        for (x, t) in r.iter().zip(&x_true) {
+            assert!((x - t).abs() < 1e-13);
+        }
+    }
+
+    #[test]
+    fn rcm_reduces_the_bandwidth_of_a_scrambled_chain() {
+        // A chain 0-1-2-...-19 numbered in a scrambled order has bandwidth 1 after RCM.
+        let n = 20;
+        let label: Vec<usize> = (0..n).map(|i| (i * 7) % n).collect();
+        let mut adj = vec![Vec::new(); n];
+        for i in 0..n - 1 {
+            adj[label[i]].push(label[i + 1]);
+            adj[label[i + 1]].push(label[i]);
+        }
+        let perm = reverse_cuthill_mckee(&adj);
+        let mut pos = vec![0; n];
+        for (new, &old) in perm.iter().enumerate() {
+            pos[old] = new;
+        }
+        let bw = (0..n)
+            .flat_map(|i| adj[i].iter().map(move |&j| (i, j)))
+            .map(|(i, j)| pos[i].abs_diff(pos[j]))
+            .max()
+            .unwrap();
+        assert_eq!(bw, 1);
+    }
+
+    #[test]
+    fn csr_product() {
+        let a = Csr::from_fn(3, 4, |i, j| (i + j) % 2 == 0, |i, j| (i * 4 + j) as f64);
+        let mut y = vec![1.0; 3];
+        a.mul_add(&[1.0, 2.0, 3.0, 4.0], 2.0, &mut y);
+        // Row 0: cols 0, 2 -> 0*1 + 2*3 = 6; row 1: cols 1, 3 -> 5*2 + 7*4 = 38; row 2: 8 + 30 = 38.
+        assert_eq!(y, vec![13.0, 77.0, 77.0]);
+    }
+}
