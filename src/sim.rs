@@ -771,38 +771,21 @@ impl Simulation {
             1.0,
             Par::Seq,
         );
-        matmul(
-            self.r0.as_mut(),
-            Accum::Add,
-            m.c.as_ref(),
-            st.v.as_ref(),
-            -1.0,
-            Par::Seq,
-        );
-        matmul(
-            self.r0.as_mut(),
-            Accum::Add,
-            m.g_lp.as_ref(),
-            st.v.as_ref(),
-            -omega0[0],
-            Par::Seq,
-        );
-        matmul(
-            self.r0.as_mut(),
-            Accum::Add,
-            m.g_hp.as_ref(),
-            st.v.as_ref(),
-            -omega0[1],
-            Par::Seq,
-        );
-        matmul(
-            self.r0.as_mut(),
-            Accum::Add,
-            m.k.as_ref(),
-            st.u.as_ref(),
-            -1.0,
-            Par::Seq,
-        );
+        for (a, x, scale) in [
+            (&m.c, &st.v, -1.0),
+            (&m.g_lp, &st.v, -omega0[0]),
+            (&m.g_hp, &st.v, -omega0[1]),
+            (&m.k, &st.u, -1.0),
+        ] {
+            matmul(
+                self.r0.as_mut(),
+                Accum::Add,
+                a.as_ref(),
+                x.as_ref(),
+                scale,
+                Par::Seq,
+            );
+        }
         matmul(
             self.state.a.as_mut(),
             Accum::Replace,
