@@ -98,20 +98,20 @@ impl Csr {
     }
 }
 
-/// LU factors of a banded matrix with half-bandwidth `b`, row-major band storage.
+/// LU factors of a banded matrix with half-bandwidth `b`, stored by columns of the unit lower
+/// and the upper factor.
 #[derive(Debug, Clone)]
 pub struct BandLu {
     pub n: usize,
     pub b: usize,
-    /// Row i holds columns i - b ..= i + b at offsets 0 ..= 2b.
-    data: Vec<f64>,
+    lower: Vec<f64>,
+    lower_start: Vec<usize>,
+    upper: Vec<f64>,
+    upper_start: Vec<usize>,
+    inv_diag: Vec<f64>,
 }
 
 impl BandLu {
-    fn w(&self) -> usize {
-        2 * self.b + 1
-    }
-
     /// Factor the matrix with entries `a(i, j)` (zero outside the band). `None` if a pivot is
     /// not positive enough to trust elimination without pivoting.
     pub fn factor(n: usize, b: usize, a: impl Fn(usize, usize) -> f64) -> Option<Self> {
@@ -140,45 +140,108 @@ impl BandLu {
                 }
             }
         }
-        Some(Self { n, b, data })
+        // Column k of L holds rows k + 1 ..= min(n - 1, k + b); column k of U rows
+        // max(0, k - b) .. k. Column storage makes both substitutions axpy updates, which
+        // vectorise (a row-wise dot product is a reduction the compiler may not reorder).
+        let (mut lower, mut lower_start, mut upper, mut upper_start) =
+            (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+        let mut inv_diag = Vec::with_capacity(n);
+        for k in 0..n {
+            lower_start.push(lower.len());
+            lower.extend((k + 1..(k + b + 1).min(n)).map(|i| data[i * w + k + b - i]));
+            upper_start.push(upper.len());
+            upper.extend((k.saturating_sub(b)..k).map(|i| data[i * w + k + b - i]));
+            inv_diag.push(1.0 / data[k * w + b]);
+        }
+        lower_start.push(lower.len());
+        upper_start.push(upper.len());
+        Some(Self {
+            n,
+            b,
+            lower,
+            lower_start,
+            upper,
+            upper_start,
+            inv_diag,
+        })
     }
 
     /// Solve `A x = r` in place.
     pub fn solve_in_place(&self, x: &mut [f64]) {
-        let (n, b, w) = (self.n, self.b, self.w());
-        for i in 0..n {
-            let row = &self.data[i * w..(i + 1) * w];
-            let j0 = i.saturating_sub(b);
-            let s = dot(&row[j0 + b - i..b], &x[j0..i]);
-            x[i] -= s;
+        let n = self.n;
+        for k in 0..n {
+            let l = &self.lower[self.lower_start[k]..self.lower_start[k + 1]];
+            let (head, tail) = x.split_at_mut(k + 1);
+            let xk = head[k];
+            for (xi, lik) in tail.iter_mut().zip(l) {
+                *xi -= lik * xk;
+            }
         }
-        for i in (0..n).rev() {
-            let row = &self.data[i * w..(i + 1) * w];
-            let j1 = (i + b + 1).min(n);
-            let s = dot(&row[b + 1..b + 1 + (j1 - i - 1)], &x[i + 1..j1]);
-            x[i] = (x[i] - s) / row[b];
+        for k in (0..n).rev() {
+            let u = &self.upper[self.upper_start[k]..self.upper_start[k + 1]];
+            x[k] *= self.inv_diag[k];
+            let xk = x[k];
+            let k0 = k - u.len();
+            for (xi, uik) in x[k0..k].iter_mut().zip(u) {
+                *xi -= uik * xk;
+            }
         }
     }
 }
 
-/// Dot product with four independent partial sums, so the additions pipeline.
+/// Dot product with four independent partial sums, so the additions pipeline and vectorise.
 #[inline]
 fn dot(a: &[f64], b: &[f64]) -> f64 {
     let n = a.len().min(b.len());
     let (a, b) = (&a[..n], &b[..n]);
+    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
+    let tail: f64 = ca
+        .remainder()
+        .iter()
+        .zip(cb.remainder())
+        .map(|(x, y)| x * y)
+        .sum();
     let mut acc = [0.0; 4];
-    let chunks = n / 4;
-    for k in 0..chunks {
-        let (x, y) = (&a[4 * k..4 * k + 4], &b[4 * k..4 * k + 4]);
-        for l in 0..4 {
-            acc[l] += x[l] * y[l];
+    for (x, y) in ca.zip(cb) {
+        acc[0] += x[0] * y[0];
+        acc[1] += x[1] * y[1];
+        acc[2] += x[2] * y[2];
+        acc[3] += x[3] * y[3];
+    }
+    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
+}
+
+/// A banded matrix (half-bandwidth b, zero outside), row-major band storage, for products.
+#[derive(Debug, Clone)]
+pub struct Band {
+    pub n: usize,
+    pub b: usize,
+    data: Vec<f64>,
+}
+
+impl Band {
+    pub fn from_fn(n: usize, b: usize, a: impl Fn(usize, usize) -> f64) -> Self {
+        let w = 2 * b + 1;
+        let mut data = vec![0.0; n * w];
+        for i in 0..n {
+            for j in i.saturating_sub(b)..(i + b + 1).min(n) {
+                data[i * w + j + b - i] = a(i, j);
+            }
+        }
+        Self { n, b, data }
+    }
+
+    /// `y += A x`.
+    pub fn mul_add(&self, x: &[f64], y: &mut [f64]) {
+        let (n, b) = (self.n, self.b);
+        let w = 2 * b + 1;
+        for (i, yi) in y.iter_mut().enumerate().take(n) {
+            let j0 = i.saturating_sub(b);
+            let j1 = (i + b + 1).min(n);
+            let row = &self.data[i * w + j0 + b - i..i * w + j1 + b - i];
+            *yi += dot(row, &x[j0..j1]);
         }
     }
-    let mut s = (acc[0] + acc[1]) + (acc[2] + acc[3]);
-    for k in 4 * chunks..n {
-        s += a[k] * b[k];
-    }
-    s
 }
 
 #[cfg(test)]
@@ -233,6 +296,26 @@ mod tests {
             .max()
             .unwrap();
         assert_eq!(bw, 1);
+    }
+
+    #[test]
+    fn band_product_matches_dense() {
+        let (n, b) = (11, 2);
+        let a = |i: usize, j: usize| {
+            if i.abs_diff(j) <= b {
+                (i * 3 + j) as f64 - 4.0
+            } else {
+                0.0
+            }
+        };
+        let m = Band::from_fn(n, b, a);
+        let x: Vec<f64> = (0..n).map(|i| 1.0 + i as f64 * 0.5).collect();
+        let mut y = vec![1.0; n];
+        m.mul_add(&x, &mut y);
+        for i in 0..n {
+            let want = 1.0 + (0..n).map(|j| a(i, j) * x[j]).sum::<f64>();
+            assert!((y[i] - want).abs() < 1e-12);
+        }
     }
 
     #[test]
