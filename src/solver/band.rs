@@ -189,61 +189,6 @@ impl BandLu {
     }
 }
 
-/// Dot product with four independent partial sums, so the additions pipeline and vectorise.
-#[inline]
-fn dot(a: &[f64], b: &[f64]) -> f64 {
-    let n = a.len().min(b.len());
-    let (a, b) = (&a[..n], &b[..n]);
-    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
-    let tail: f64 = ca
-        .remainder()
-        .iter()
-        .zip(cb.remainder())
-        .map(|(x, y)| x * y)
-        .sum();
-    let mut acc = [0.0; 4];
-    for (x, y) in ca.zip(cb) {
-        acc[0] += x[0] * y[0];
-        acc[1] += x[1] * y[1];
-        acc[2] += x[2] * y[2];
-        acc[3] += x[3] * y[3];
-    }
-    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
-}
-
-/// A banded matrix (half-bandwidth b, zero outside), row-major band storage, for products.
-#[derive(Debug, Clone)]
-pub struct Band {
-    pub n: usize,
-    pub b: usize,
-    data: Vec<f64>,
-}
-
-impl Band {
-    pub fn from_fn(n: usize, b: usize, a: impl Fn(usize, usize) -> f64) -> Self {
-        let w = 2 * b + 1;
-        let mut data = vec![0.0; n * w];
-        for i in 0..n {
-            for j in i.saturating_sub(b)..(i + b + 1).min(n) {
-                data[i * w + j + b - i] = a(i, j);
-            }
-        }
-        Self { n, b, data }
-    }
-
-    /// `y += A x`.
-    pub fn mul_add(&self, x: &[f64], y: &mut [f64]) {
-        let (n, b) = (self.n, self.b);
-        let w = 2 * b + 1;
-        for (i, yi) in y.iter_mut().enumerate().take(n) {
-            let j0 = i.saturating_sub(b);
-            let j1 = (i + b + 1).min(n);
-            let row = &self.data[i * w + j0 + b - i..i * w + j1 + b - i];
-            *yi += dot(row, &x[j0..j1]);
-        }
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -296,26 +241,6 @@ mod tests {
             .max()
             .unwrap();
         assert_eq!(bw, 1);
-    }
-
-    #[test]
-    fn band_product_matches_dense() {
-        let (n, b) = (11, 2);
-        let a = |i: usize, j: usize| {
-            if i.abs_diff(j) <= b {
-                (i * 3 + j) as f64 - 4.0
-            } else {
-                0.0
-            }
-        };
-        let m = Band::from_fn(n, b, a);
-        let x: Vec<f64> = (0..n).map(|i| 1.0 + i as f64 * 0.5).collect();
-        let mut y = vec![1.0; n];
-        m.mul_add(&x, &mut y);
-        for i in 0..n {
-            let want = 1.0 + (0..n).map(|j| a(i, j) * x[j]).sum::<f64>();
-            assert!((y[i] - want).abs() < 1e-12);
-        }
     }
 
     #[test]
