@@ -191,8 +191,9 @@ pub struct Simulation {
     pub rub: RubSettings,
     pub inputs: Inputs,
     pub state: State,
-    /// Up to two cached factorisations (step sizes / speeds).
+    /// Two cached factorisations (step sizes / speeds), and the less recently used slot.
     cache: Vec<Factorization>,
+    lru: usize,
     ws: Workspace,
     p_next: Mat<f64>,
     q: Mat<f64>,
@@ -361,6 +362,7 @@ impl Simulation {
             },
             state,
             cache: Vec::with_capacity(2),
+            lru: 1,
             ws: Workspace::new(n),
             p_next: Mat::zeros(m_cols, 1),
             q: Mat::zeros(m_cols, 1),
@@ -435,9 +437,15 @@ impl Simulation {
         self.state.t = t0;
         self.cache.clear();
         self.factor(self.config.step, self.state.omega)?;
+        // The second slot, so that later refactorisations reuse memory instead of allocating.
+        let spare = self.cache[0].clone();
+        self.cache.push(spare);
+        self.lru = 1;
         Ok(())
     }
 
+    /// A factorisation for step h at the given speeds: a cached one, or the least recently
+    /// used of the two slots refactorised in place (no allocation after initialisation).
     fn factor(&mut self, h: f64, omega: [f64; 2]) -> Result<usize, SimError> {
         if let Some(i) = self
             .cache
@@ -454,13 +462,17 @@ impl Simulation {
             g_hp: &self.model.g_hp,
             b: &self.b,
         };
-        let f = Factorization::new(&sys, self.hht, h, omega[0], omega[1])
-            .ok_or(SimError::Singular { h })?;
-        if self.cache.len() == 2 {
-            self.cache.remove(0);
+        if self.cache.len() < 2 {
+            let f = Factorization::new(&sys, self.hht, h, omega[0], omega[1])
+                .ok_or(SimError::Singular { h })?;
+            self.cache.push(f);
+            return Ok(self.cache.len() - 1);
         }
-        self.cache.push(f);
-        Ok(self.cache.len() - 1)
+        let slot = self.lru;
+        if !self.cache[slot].refactor(&sys, self.hht, h, omega[0], omega[1]) {
+            return Err(SimError::Singular { h });
+        }
+        Ok(slot)
     }
 
     /// Unbalance load amplitudes for the given spool angles, speeds and accelerations.
@@ -567,6 +579,7 @@ impl Simulation {
                 None => self.factor(h, omega1)?,
             }
         };
+        self.lru = 1 - idx.min(1);
         let alpha = self.hht.alpha;
         let phi1 = [
             self.state.phi[0] + 0.5 * h * (omega0[0] + omega1[0]),

@@ -104,6 +104,9 @@ impl Csr {
 pub struct BandLu {
     pub n: usize,
     pub b: usize,
+    /// Row-major band workspace (row i holds columns i - b ..= i + b).
+    work: Vec<f64>,
+    diag: Vec<f64>,
     lower: Vec<f64>,
     lower_start: Vec<usize>,
     upper: Vec<f64>,
@@ -115,18 +118,52 @@ impl BandLu {
     /// Factor the matrix with entries `a(i, j)` (zero outside the band). `None` if a pivot is
     /// not positive enough to trust elimination without pivoting.
     pub fn factor(n: usize, b: usize, a: impl Fn(usize, usize) -> f64) -> Option<Self> {
+        // Column k of L holds rows k + 1 ..= min(n - 1, k + b); column k of U rows
+        // max(0, k - b) .. k. Column storage makes both substitutions axpy updates, which
+        // vectorise (a row-wise dot product is a reduction the compiler may not reorder).
+        let (mut lower_start, mut upper_start) =
+            (Vec::with_capacity(n + 1), Vec::with_capacity(n + 1));
+        let (mut nl, mut nu) = (0, 0);
+        for k in 0..n {
+            lower_start.push(nl);
+            upper_start.push(nu);
+            nl += (k + b + 1).min(n) - (k + 1);
+            nu += k - k.saturating_sub(b);
+        }
+        lower_start.push(nl);
+        upper_start.push(nu);
+        let mut lu = Self {
+            n,
+            b,
+            work: vec![0.0; n * (2 * b + 1)],
+            diag: vec![0.0; n],
+            lower: vec![0.0; nl],
+            lower_start,
+            upper: vec![0.0; nu],
+            upper_start,
+            inv_diag: vec![0.0; n],
+        };
+        lu.refactor(a).then_some(lu)
+    }
+
+    /// Factor a new matrix of the same size and band in place, without allocating.
+    pub fn refactor(&mut self, a: impl Fn(usize, usize) -> f64) -> bool {
+        let (n, b) = (self.n, self.b);
         let w = 2 * b + 1;
-        let mut data = vec![0.0; n * w];
+        let data = &mut self.work;
         for i in 0..n {
+            for o in 0..w {
+                data[i * w + o] = 0.0;
+            }
             for j in i.saturating_sub(b)..(i + b + 1).min(n) {
                 data[i * w + j + b - i] = a(i, j);
             }
+            self.diag[i] = data[i * w + b];
         }
-        let diag: Vec<f64> = (0..n).map(|i| data[i * w + b]).collect();
         for k in 0..n {
             let pivot = data[k * w + b];
-            if !(pivot.is_finite() && pivot > 1e-12 * diag[k].abs()) {
-                return None;
+            if !(pivot.is_finite() && pivot > 1e-12 * self.diag[k].abs()) {
+                return false;
             }
             for i in k + 1..(k + b + 1).min(n) {
                 let ik = i * w + k + b - i;
@@ -140,30 +177,20 @@ impl BandLu {
                 }
             }
         }
-        // Column k of L holds rows k + 1 ..= min(n - 1, k + b); column k of U rows
-        // max(0, k - b) .. k. Column storage makes both substitutions axpy updates, which
-        // vectorise (a row-wise dot product is a reduction the compiler may not reorder).
-        let (mut lower, mut lower_start, mut upper, mut upper_start) =
-            (Vec::new(), Vec::new(), Vec::new(), Vec::new());
-        let mut inv_diag = Vec::with_capacity(n);
         for k in 0..n {
-            lower_start.push(lower.len());
-            lower.extend((k + 1..(k + b + 1).min(n)).map(|i| data[i * w + k + b - i]));
-            upper_start.push(upper.len());
-            upper.extend((k.saturating_sub(b)..k).map(|i| data[i * w + k + b - i]));
-            inv_diag.push(1.0 / data[k * w + b]);
+            let mut p = self.lower_start[k];
+            for i in k + 1..(k + b + 1).min(n) {
+                self.lower[p] = data[i * w + k + b - i];
+                p += 1;
+            }
+            let mut p = self.upper_start[k];
+            for i in k.saturating_sub(b)..k {
+                self.upper[p] = data[i * w + k + b - i];
+                p += 1;
+            }
+            self.inv_diag[k] = 1.0 / data[k * w + b];
         }
-        lower_start.push(lower.len());
-        upper_start.push(upper.len());
-        Some(Self {
-            n,
-            b,
-            lower,
-            lower_start,
-            upper,
-            upper_start,
-            inv_diag,
-        })
+        true
     }
 
     /// Solve `A x = r` in place.

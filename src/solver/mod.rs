@@ -68,11 +68,13 @@ pub struct Factorization {
     g_hp: Csr,
     /// `S^-1 B`, n x m.
     pub pb: Mat<f64>,
+    /// A column buffer for refactorisation.
+    col: Vec<f64>,
 }
 
 impl Factorization {
-    /// Factor `S` for step `h` at the given speeds (allocates; done outside the stepping loop
-    /// except when the step size or a speed changes).
+    /// Factor `S` for step `h` at the given speeds (allocates: done at initialisation; later
+    /// changes of step size or speed use [`Self::refactor`]).
     pub fn new(
         sys: &LinearSystem<'_>,
         hht: Hht,
@@ -139,7 +141,53 @@ impl Factorization {
             g_lp: csr(sys.g_lp),
             g_hp: csr(sys.g_hp),
             pb,
+            col,
         })
+    }
+
+    /// Refactor for another step size or other speeds in place, reusing every buffer (the
+    /// sparsity pattern, ordering and bandwidth do not depend on them). `false` if the
+    /// factorisation fails; the factorisation is then unusable until refactored.
+    pub fn refactor(
+        &mut self,
+        sys: &LinearSystem<'_>,
+        hht: Hht,
+        h: f64,
+        omega_lp: f64,
+        omega_hp: f64,
+    ) -> bool {
+        let (c0, c1) = (1.0 / (hht.beta() * h * h), hht.gamma() / (hht.beta() * h));
+        let a1 = 1.0 + hht.alpha;
+        let d = |i: usize, j: usize| {
+            sys.c[(i, j)] + omega_lp * sys.g_lp[(i, j)] + omega_hp * sys.g_hp[(i, j)]
+        };
+        let perm = &self.perm;
+        let ok = self.lu.refactor(|i, j| {
+            let (r, c) = (perm[i], perm[j]);
+            c0 * sys.m[(r, c)] + a1 * (c1 * d(r, c) + sys.k[(r, c)])
+        });
+        // Mark the speeds unusable until all of it is done.
+        self.h = f64::NAN;
+        if !ok {
+            return false;
+        }
+        self.d.refill(d);
+        for c in 0..sys.b.ncols() {
+            for (new, &old) in self.perm.iter().enumerate() {
+                self.col[new] = sys.b[(old, c)];
+            }
+            self.lu.solve_in_place(&mut self.col);
+            for (new, &old) in self.perm.iter().enumerate() {
+                self.pb[(old, c)] = self.col[new];
+            }
+        }
+        if self.pb.as_ref().norm_max().is_nan() {
+            return false;
+        }
+        self.h = h;
+        self.omega_lp = omega_lp;
+        self.omega_hp = omega_hp;
+        true
     }
 
     pub fn matches(&self, h: f64, omega_lp: f64, omega_hp: f64) -> bool {
