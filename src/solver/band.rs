@@ -178,15 +178,11 @@ impl BandLu {
             }
         }
         for k in 0..n {
-            let mut p = self.lower_start[k];
-            for i in k + 1..(k + b + 1).min(n) {
+            for (p, i) in (self.lower_start[k]..).zip(k + 1..(k + b + 1).min(n)) {
                 self.lower[p] = data[i * w + k + b - i];
-                p += 1;
             }
-            let mut p = self.upper_start[k];
-            for i in k.saturating_sub(b)..k {
+            for (p, i) in (self.upper_start[k]..).zip(k.saturating_sub(b)..k) {
                 self.upper[p] = data[i * w + k + b - i];
-                p += 1;
             }
             self.inv_diag[k] = 1.0 / data[k * w + b];
         }
