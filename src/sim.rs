@@ -596,17 +596,8 @@ impl Simulation {
             self.q[(j, 0)] = (1.0 + alpha) * next - alpha * prev;
         }
         {
-            let sys = LinearSystem {
-                m: &self.model.m,
-                k: &self.model.k,
-                c: &self.model.c,
-                g_lp: &self.model.g_lp,
-                g_hp: &self.model.g_hp,
-                b: &self.b,
-            };
             let f = &self.cache[idx];
             linear_predictor(
-                &sys,
                 f,
                 self.hht,
                 &mut self.ws,

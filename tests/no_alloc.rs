@@ -41,9 +41,12 @@ unsafe impl GlobalAlloc for Counting {
 #[global_allocator]
 static GLOBAL: Counting = Counting;
 
-#[test]
-fn do_step_does_not_allocate() {
-    let vr = |n: &str| interface().0.iter().find(|s| s.name == n).unwrap().vr;
+fn vr(n: &str) -> u32 {
+    interface().0.iter().find(|s| s.name == n).unwrap().vr
+}
+
+/// An initialised instance with the given spool speeds (rad/s), logging off.
+fn start(name: &str, speeds: [f64; 2]) -> Fmi2Component {
     let cb = Fmi2CallbackFunctions {
         logger: None,
         allocate_memory: None,
@@ -51,7 +54,7 @@ fn do_step_does_not_allocate() {
         step_finished: None,
         component_environment: std::ptr::null_mut(),
     };
-    let name = CString::new("noalloc").unwrap();
+    let name = CString::new(name).unwrap();
     let guid = CString::new(GUID).unwrap();
     unsafe {
         let c = fmi2Instantiate(
@@ -64,15 +67,23 @@ fn do_step_does_not_allocate() {
             0,
         );
         assert!(!c.is_null());
-        let w = 3000.0 * std::f64::consts::PI / 30.0;
         let vrs = [vr("lp.speed"), vr("hp.speed")];
         assert_eq!(
-            fmi2SetReal(c, vrs.as_ptr(), 2, [w, -1.7 * w].as_ptr()),
+            fmi2SetReal(c, vrs.as_ptr(), 2, speeds.as_ptr()),
             Fmi2Status::Ok
         );
         assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), Fmi2Status::Ok);
         assert_eq!(fmi2EnterInitializationMode(c), Fmi2Status::Ok);
         assert_eq!(fmi2ExitInitializationMode(c), Fmi2Status::Ok);
+        c
+    }
+}
+
+#[test]
+fn do_step_does_not_allocate() {
+    let w = 3000.0 * std::f64::consts::PI / 30.0;
+    let c = start("noalloc", [w, -1.7 * w]);
+    unsafe {
         let out = [vr("disc[1].ux"), vr("rub.normal_force")];
         let mut vals = [0.0; 2];
         let mut t = 0.0;
@@ -107,35 +118,9 @@ fn do_step_does_not_allocate_during_a_run_up() {
     // A ramp crosses many refactorisation thresholds: the factorisations are refactored in
     // place. Speeds ramp through fmi2SetRealInputDerivatives and through fmi2SetReal at every
     // communication point (as a master interpolating an input table does).
-    let vr = |n: &str| interface().0.iter().find(|s| s.name == n).unwrap().vr;
-    let cb = Fmi2CallbackFunctions {
-        logger: None,
-        allocate_memory: None,
-        free_memory: None,
-        step_finished: None,
-        component_environment: std::ptr::null_mut(),
-    };
-    let name = CString::new("runup").unwrap();
-    let guid = CString::new(GUID).unwrap();
+    let c = start("runup", [10.0, -17.0]);
+    let vrs = [vr("lp.speed"), vr("hp.speed")];
     unsafe {
-        let c = fmi2Instantiate(
-            name.as_ptr(),
-            FMI2_COSIMULATION,
-            guid.as_ptr(),
-            std::ptr::null(),
-            &cb,
-            0,
-            0,
-        );
-        assert!(!c.is_null());
-        let vrs = [vr("lp.speed"), vr("hp.speed")];
-        assert_eq!(
-            fmi2SetReal(c, vrs.as_ptr(), 2, [10.0, -17.0].as_ptr()),
-            Fmi2Status::Ok
-        );
-        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), Fmi2Status::Ok);
-        assert_eq!(fmi2EnterInitializationMode(c), Fmi2Status::Ok);
-        assert_eq!(fmi2ExitInitializationMode(c), Fmi2Status::Ok);
         let rate = 300.0; // rad/s^2
         let orders = [1, 1];
         assert_eq!(

@@ -236,7 +236,6 @@ impl Workspace {
 /// times the relative speed difference).
 #[allow(clippy::too_many_arguments)]
 pub fn linear_predictor(
-    _sys: &LinearSystem<'_>,
     f: &Factorization,
     hht: Hht,
     ws: &mut Workspace,
@@ -337,18 +336,7 @@ mod tests {
         let mut prev = (1.0, 0.0);
         let mut crossing = None;
         for step in 1..=200 {
-            linear_predictor(
-                &sys,
-                &f,
-                hht,
-                &mut ws,
-                &u,
-                &v,
-                &a,
-                &q,
-                (0.0, 0.0),
-                (0.0, 0.0),
-            );
+            linear_predictor(&f, hht, &mut ws, &u, &v, &a, &q, (0.0, 0.0), (0.0, 0.0));
             let u1 = ws.u_lin[(0, 0)];
             let a1 = (u1 - ws.ut[(0, 0)]) / (hht.beta() * h * h);
             let v1 = ws.vt[(0, 0)] + hht.gamma() * h * a1;

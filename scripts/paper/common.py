@@ -1,0 +1,140 @@
+"""Shared helpers for the figure scripts of scripts/paper/.
+
+- simulate(): one case through the packed FMU with fmpy (LP speed from rev/min, HP = eta * LP,
+  optional extra start values, 1e-4 s output interval).
+- spectrum(): single-sided Hann-windowed amplitude spectrum (amplitude-corrected: a sinusoid of
+  amplitude A reads A at its bin).
+- pmap(): parallel map over cases with concurrent.futures.ProcessPoolExecutor and a text
+  progress bar on stderr; an exception in a case is returned as {"error": message}, it does not
+  stop the other cases.
+"""
+import argparse
+import concurrent.futures as cf
+import os
+import sys
+import time
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+FMU = os.path.join(os.environ.get("CARGO_TARGET_DIR", os.path.join(ROOT, "target")), "fmu",
+                   "DualRotorCasing.fmu")
+DEFAULT_OUT = os.path.join(ROOT, "out", "paper")
+DT = 1e-4
+R_DISC = 0.2331  # m, rim radius of disc 1 (paper, Table 2)
+UM = 1e6
+
+OUTPUTS = ["disc[1].ux", "disc[1].uy", "disc[1].rz", "disc[3].rz", "casing.node[2].ux",
+           "casing.node[2].uy", "casing.node[2].ax", "casing.node[2].ay", "rub.normal_force",
+           "rub.friction_force", "rub.penetration", "rub.contact"]
+
+
+def parser(doc, **defaults):
+    """Argument parser with --out and --fmu (plus per-script options added by the caller)."""
+    ap = argparse.ArgumentParser(description=doc.strip().splitlines()[0])
+    ap.add_argument("--out", default=DEFAULT_OUT, help="output directory (default out/paper/)")
+    ap.add_argument("--fmu", default=FMU, help="path of DualRotorCasing.fmu")
+    return ap
+
+
+def speeds(rpm, eta):
+    w = rpm * np.pi / 30.0
+    return w, eta * w
+
+
+def simulate(rpm, eta, stop=3.0, start_values=None, outputs=OUTPUTS, fmu=FMU, dt=DT):
+    """Simulate one case; returns fmpy's structured result array (field 'time' + outputs)."""
+    from fmpy import simulate_fmu
+    w_lp, w_hp = speeds(rpm, eta)
+    sv = {"lp.speed": w_lp, "hp.speed": w_hp}
+    if start_values:
+        sv.update(start_values)
+    return simulate_fmu(fmu, stop_time=stop, output_interval=dt, start_values=sv,
+                        output=list(outputs))
+
+
+def steady(r, discard):
+    """Columns of r after the transient (time >= discard) as a dict of float arrays."""
+    keep = r["time"] >= discard - 1e-9
+    return {n: np.asarray(r[n][keep], dtype=float) for n in r.dtype.names}
+
+
+def spectrum(x, dt=DT):
+    """Hann-windowed single-sided amplitude spectrum over all samples of x (mean removed).
+
+    Returns (freq_hz, amplitude); resolution 1 / (len(x) * dt)."""
+    x = np.asarray(x, dtype=float)
+    win = np.hanning(len(x))
+    amp = 2.0 * np.abs(np.fft.rfft((x - x.mean()) * win)) / np.sum(win)
+    return np.fft.rfftfreq(len(x), dt), amp
+
+
+def freq_lines(rpm, eta):
+    """Characteristic frequencies (Hz) of the paper: f1 LP, f2 HP and their combinations."""
+    f1, f2 = rpm / 60.0, abs(eta) * rpm / 60.0
+    return {"f1": f1, "f2": f2, "f2-f1": f2 - f1, "f2/2": f2 / 2, "2f1-f2": abs(2 * f1 - f2),
+            "2f1": 2 * f1, "f1+f2": f1 + f2, "2f2": 2 * f2}
+
+
+def onsets(t, contact):
+    """Times at which the contact flag turns true."""
+    c = np.asarray(contact).astype(int)
+    return t[1:][np.diff(c) > 0]
+
+
+def progress(done, total, t0, width=40, label=""):
+    frac = done / total if total else 1.0
+    n = int(round(width * frac))
+    el = time.time() - t0
+    sys.stderr.write(f"\r{label}[{'#' * n}{'.' * (width - n)}] {done}/{total} {el:6.1f} s")
+    if done == total:
+        sys.stderr.write("\n")
+    sys.stderr.flush()
+
+
+def _guarded(fn_arg):
+    fn, arg = fn_arg
+    try:
+        return fn(arg)
+    except Exception as e:  # noqa: BLE001 - any failure of one case is recorded, not raised
+        return {"error": f"{type(e).__name__}: {e}".strip()}
+
+
+def pmap(fn, cases, workers=None, label=""):
+    """Map fn over cases in worker processes (results in input order), progress bar on stderr.
+
+    fn must be a module-level function; a case that raises comes back as {"error": message}."""
+    cases = list(cases)
+    workers = workers or os.cpu_count() or 1
+    results = [None] * len(cases)
+    t0 = time.time()
+    progress(0, len(cases), t0, label=label)
+    with cf.ProcessPoolExecutor(max_workers=workers) as ex:
+        futs = {ex.submit(_guarded, (fn, c)): i for i, c in enumerate(cases)}
+        for k, f in enumerate(cf.as_completed(futs), 1):
+            results[futs[f]] = f.result()
+            progress(k, len(cases), t0, label=label)
+    return results
+
+
+def plt():
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as p
+    return p
+
+
+def save_csv(path, cols):
+    """Write a dict name -> 1-D array as CSV with a header line."""
+    names = list(cols)
+    np.savetxt(path, np.column_stack([np.asarray(cols[n], dtype=float) for n in names]),
+               delimiter=",", header=",".join(names), comments="")
+
+
+def mark_lines(ax, lines, fmax):
+    ymax = ax.get_ylim()[1]
+    for name, f in lines.items():
+        if 0 < f <= fmax:
+            ax.axvline(f, color="0.6", ls=":", lw=0.8)
+            ax.text(f, ymax, name, rotation=90, va="top", ha="right", fontsize=7)
