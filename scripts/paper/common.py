@@ -138,3 +138,12 @@ def mark_lines(ax, lines, fmax):
         if 0 < f <= fmax:
             ax.axvline(f, color="0.6", ls=":", lw=0.8)
             ax.text(f, ymax, name, rotation=90, va="top", ha="right", fontsize=7)
+
+
+def spec_plot(ax, f, A, *args, **kw):
+    """semilogy of a spectrum; linear axis (and a note) if the signal is identically zero."""
+    if np.any(A > 0):
+        ax.semilogy(f, A, *args, **kw)
+    else:
+        ax.plot(f, A, *args, **kw)
+        ax.text(0.5, 0.5, "signal identically zero", transform=ax.transAxes, ha="center")

@@ -23,7 +23,7 @@ def main():
     os.makedirs(a.out, exist_ok=True)
     script = os.path.join(common.ROOT, "scripts", "plot_campbell.py")
     cmd = [sys.executable, script, "--out", a.out, "--rpm-step", str(a.rpm_step)]
-    print(" ".join(cmd))
+    print(" ".join(cmd), flush=True)
     return subprocess.call(cmd)
 
 

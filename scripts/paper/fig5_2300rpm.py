@@ -69,7 +69,7 @@ def draw(s, a, axw, axo, axs, label):
     for ax, name, col in ((axs[0], "disc[1].ux", "C0"), (axs[1], "casing.node[2].ux", "C1")):
         f, A = common.spectrum(s[name])
         band = (f > 0) & (f <= fmax)
-        ax.semilogy(f[band], A[band] * common.UM, col, lw=0.7)
+        common.spec_plot(ax, f[band], A[band] * common.UM, col, lw=0.7)
         ax.set_ylabel(f"{name} (um)", fontsize=8)
         ax.grid(alpha=0.3, which="both")
         common.mark_lines(ax, lines, fmax)
@@ -93,7 +93,6 @@ def main():
     head = f"{a.rpm:.0f} rev/min, eta = {a.eta}: {note}"
     p = common.plt()
     fig, axw = p.subplots(2, 1, figsize=(10, 6), sharex=True)
-    draw_all = {}
     fig2, axo = p.subplots(1, 2, figsize=(10, 5))
     fig3, axs = p.subplots(2, 1, figsize=(10, 6), sharex=True)
     draw(s, a, axw, axo, axs, "")

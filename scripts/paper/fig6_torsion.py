@@ -1,0 +1,86 @@
+#!/usr/bin/env python3
+"""Fig. 6: torsional response at 2300 rev/min, eta = -1.7 (the Fig. 5 case).
+
+Waveforms of the torsional twist disc[1].rz (LP compressor disc) and disc[3].rz (HP compressor
+disc), and the rim displacement R_d * theta (R_d = 0.2331 m) of disc 1 compared with its lateral
+displacement amplitude |u| = sqrt(ux^2 + uy^2), to show the size of the torsional motion
+relative to the lateral one.
+
+Signal processing: 3 s simulated from the linear steady state (solver.start_steady = true),
+1e-4 s communication step; the first 1 s is discarded as transient (the slowest mode decays at
+least like exp(-2.5 t), so the start disturbance is below 10 % by 1 s). The remaining 2 s
+(20 000 samples) are Hann-windowed, one FFT of 20 000 points, resolution 0.5 Hz, for the
+torsional spectra.
+Writes fig6_torsion.csv, fig6_torsion.png.
+"""
+import os
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import common  # noqa: E402
+from fig5_2300rpm import add_args, contact_note, run  # noqa: E402
+
+
+def main():
+    ap = common.parser(__doc__)
+    add_args(ap)
+    a = ap.parse_args()
+    os.makedirs(a.out, exist_ok=True)
+    s, _ = run(a)
+    t = s["time"]
+    rim = common.R_DISC * s["disc[1].rz"]
+    lat = np.hypot(s["disc[1].ux"], s["disc[1].uy"])
+    common.save_csv(os.path.join(a.out, "fig6_torsion.csv"),
+                    {"time": t, "disc1_rz_rad": s["disc[1].rz"], "disc3_rz_rad": s["disc[3].rz"],
+                     "disc1_rim_disp_m": rim, "disc1_lateral_amp_m": lat})
+    frac, note = contact_note(s["rub.contact"] > 0.5)
+    p = common.plt()
+    fig, ax = p.subplots(4, 1, figsize=(10, 10))
+    show = t < t[0] + a.show
+    ax[0].plot(t[show], s["disc[1].rz"][show] * 1e6, "C2", lw=0.8)
+    ax[0].set_ylabel("disc 1 rz (urad)\nLP compressor")
+    ax[1].plot(t[show], s["disc[3].rz"][show] * 1e6, "C4", lw=0.8)
+    ax[1].set_ylabel("disc 3 rz (urad)\nHP compressor")
+    ax[2].plot(t[show], np.abs(rim[show]) * common.UM, "C2", lw=0.8, label="|R_d theta| disc 1 rim")
+    ax[2].plot(t[show], lat[show] * common.UM, "C0", lw=0.8, label="lateral |u| disc 1")
+    if np.any(np.abs(rim) > 0):
+        ax[2].set_yscale("log")
+    ax[2].set_ylabel("displacement (um)")
+    ax[2].set_xlabel("time (s)")
+    ax[2].legend(loc="lower right", fontsize=8)
+    for x in common.onsets(t, s["rub.contact"] > 0.5):
+        if x < t[0] + a.show:
+            for axi in ax[:3]:
+                axi.axvline(x, color="r", ls="--", lw=0.6)
+    lines = common.freq_lines(a.rpm, a.eta)
+    fmax = 1.2 * lines["2f2"]
+    for name, col in (("disc[1].rz", "C2"), ("disc[3].rz", "C4")):
+        f, A = common.spectrum(s[name])
+        band = (f > 0) & (f <= fmax)
+        common.spec_plot(ax[3], f[band], A[band] * 1e6, col, lw=0.7, label=name)
+    ax[3].set_ylabel("twist amplitude (urad)")
+    ax[3].set_xlabel(f"frequency (Hz), resolution {f[1]:.3f} Hz")
+    ax[3].legend(fontsize=8)
+    ax[3].grid(alpha=0.3, which="both")
+    common.mark_lines(ax[3], lines, fmax)
+    fig.suptitle(f"Fig. 6 torsion: {a.rpm:.0f} rev/min, eta = {a.eta}: {note}", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(os.path.join(a.out, "fig6_torsion.png"), dpi=120)
+    print(f"{a.rpm:.0f} rev/min, eta = {a.eta}: {note}")
+    print(f"peak |disc 1 rz| = {np.abs(s['disc[1].rz']).max():.3e} rad, "
+          f"peak |disc 3 rz| = {np.abs(s['disc[3].rz']).max():.3e} rad")
+    print(f"peak rim displacement R_d*theta = {np.abs(rim).max() * common.UM:.4f} um vs "
+          f"peak lateral amplitude {lat.max() * common.UM:.3f} um "
+          f"(ratio {np.abs(rim).max() / max(lat.max(), 1e-30):.2e})")
+    if frac == 0:
+        print("note: without contact there is no rub torque, and the unbalance alone does not excite "
+              "torsion in this model, so both twists are identically zero; run with --rpm 3000 for a "
+              "rubbing case")
+    print(f"wrote {a.out}/fig6_torsion.csv, fig6_torsion.png")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
