@@ -31,23 +31,23 @@ pub enum Fsm {
 }
 
 impl Fsm {
+    /// Every state, in the order of their codes.
+    const ALL: [Fsm; 8] = [
+        Fsm::Instantiated,
+        Fsm::InitializationMode,
+        Fsm::StepComplete,
+        Fsm::StepFailed,
+        Fsm::StepCanceled,
+        Fsm::Terminated,
+        Fsm::Error,
+        Fsm::Fatal,
+    ];
+
     pub fn code(self) -> u8 {
         self as u8
     }
     pub fn from_code(c: u8) -> Option<Self> {
-        use Fsm::*;
-        [
-            Instantiated,
-            InitializationMode,
-            StepComplete,
-            StepFailed,
-            StepCanceled,
-            Terminated,
-            Error,
-            Fatal,
-        ]
-        .get(c as usize)
-        .copied()
+        Self::ALL.get(c as usize).copied()
     }
 }
 
