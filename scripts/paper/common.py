@@ -4,6 +4,8 @@
   optional extra start values, 1e-4 s output interval).
 - spectrum(): single-sided Hann-windowed amplitude spectrum (amplitude-corrected: a sinusoid of
   amplitude A reads A at its bin).
+- campbell() / crossings(): the Campbell diagram from the `dual-rotor campbell` tool and the
+  speeds at which a spool line crosses a natural frequency of the whirl it excites.
 - pmap(): parallel map over cases with concurrent.futures.ProcessPoolExecutor and a text
   progress bar on stderr; an exception in a case is returned as {"error": message}, it does not
   stop the other cases.
@@ -20,6 +22,8 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 FMU = os.path.join(os.environ.get("CARGO_TARGET_DIR", os.path.join(ROOT, "target")), "fmu",
                    "DualRotorCasing.fmu")
+BIN = os.path.join(os.environ.get("CARGO_TARGET_DIR", os.path.join(ROOT, "target")), "release",
+                   "dual-rotor")
 DEFAULT_OUT = os.path.join(ROOT, "out", "paper")
 DT = 1e-4
 R_DISC = 0.2331  # m, rim radius of disc 1 (paper, Table 2)
@@ -35,7 +39,19 @@ def parser(doc, **defaults):
     ap = argparse.ArgumentParser(description=doc.strip().splitlines()[0])
     ap.add_argument("--out", default=DEFAULT_OUT, help="output directory (default out/paper/)")
     ap.add_argument("--fmu", default=FMU, help="path of DualRotorCasing.fmu")
+    ap.add_argument("--clearance", type=float, default=None,
+                    help="rub clearance c in m (default: the FMU's, 1e-4 m as in Table 2)")
     return ap
+
+
+def start(a, **extra):
+    """Start values shared by the figure scripts: the linear steady state as initial condition,
+    the --clearance option if given, and any extra name=value pairs."""
+    sv = {"solver.start_steady": True}
+    if getattr(a, "clearance", None) is not None:
+        sv["rub.clearance"] = a.clearance
+    sv.update(extra)
+    return sv
 
 
 def speeds(rpm, eta):
@@ -70,11 +86,64 @@ def spectrum(x, dt=DT):
     return np.fft.rfftfreq(len(x), dt), amp
 
 
+def line_amplitude(f, A, fl):
+    """Amplitude of a spectral line at fl: the largest bin within one bin of fl (the Hann main
+    lobe is +-2 bins wide, so a line between two bins is still read at its peak)."""
+    i = int(round(fl / f[1]))
+    return float(A[max(i - 1, 0):i + 2].max())
+
+
 def freq_lines(rpm, eta):
     """Characteristic frequencies (Hz) of the paper: f1 LP, f2 HP and their combinations."""
     f1, f2 = rpm / 60.0, abs(eta) * rpm / 60.0
     return {"f1": f1, "f2": f2, "f2-f1": f2 - f1, "f2/2": f2 / 2, "2f1-f2": abs(2 * f1 - f2),
             "2f1": 2 * f1, "f1+f2": f1 + f2, "2f2": 2 * f2}
+
+
+def campbell(eta, rpm_from, rpm_to, rpm_step, modes=12, bin_path=BIN):
+    """Rows of `dual-rotor campbell` as dicts (lp_rpm, mode, frequency_hz as floats/ints)."""
+    import csv
+    import io
+    import subprocess
+    out = subprocess.run([bin_path, "campbell", "--eta", str(eta), "--rpm-from", str(rpm_from),
+                          "--rpm-to", str(rpm_to), "--rpm-step", str(rpm_step), "--modes",
+                          str(modes)], check=True, capture_output=True, text=True).stdout
+    rows = list(csv.DictReader(io.StringIO(out)))
+    for r in rows:
+        r["lp_rpm"] = float(r["lp_rpm"])
+        r["mode"] = int(r["mode"])
+        r["frequency_hz"] = float(r["frequency_hz"])
+    return rows
+
+
+def crossings(rows, eta, lateral_modes=4):
+    """Speeds (rev/min) where f1 = n/60 or f2 = |eta| n/60 crosses a lateral natural frequency.
+
+    An unbalance on a spool whirls with that spool, so f1 excites the modes whirling forward
+    (relative to the LP spin, as the modes are labelled) and f2 those whirling with the HP:
+    forward if eta > 0, backward if eta < 0. Within one whirl direction the lateral modes are
+    numbered by frequency at each speed (the k-th forward mode, ...), the first `lateral_modes`
+    of each are tracked, and a crossing is located by linear interpolation of (f_mode - f_line)
+    between two speeds of the diagram. Returns a list of dicts line, whirl, k, rpm, frequency_hz.
+    """
+    rpms = sorted({r["lp_rpm"] for r in rows})
+    out = []
+    for line, factor, whirl in (("f1", 1.0, "forward"),
+                                ("f2", abs(eta), "forward" if eta > 0 else "backward")):
+        table = []
+        for n in rpms:
+            fs = sorted(r["frequency_hz"] for r in rows
+                        if r["lp_rpm"] == n and r["type"] == "lateral" and r["whirl"] == whirl)
+            table.append(fs[:lateral_modes])
+        depth = min(len(fs) for fs in table)
+        for k in range(depth):
+            g = [fs[k] - factor * n / 60.0 for n, fs in zip(rpms, table)]
+            for i in range(len(rpms) - 1):
+                if g[i] > 0 >= g[i + 1]:
+                    n = rpms[i] + (rpms[i + 1] - rpms[i]) * g[i] / (g[i] - g[i + 1])
+                    out.append({"line": line, "whirl": whirl, "k": k + 1, "rpm": n,
+                                "frequency_hz": factor * n / 60.0})
+    return out
 
 
 def onsets(t, contact):

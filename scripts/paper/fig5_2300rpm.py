@@ -78,7 +78,7 @@ def draw(s, a, axw, axo, axs, label):
 
 
 def run(a):
-    r = common.simulate(a.rpm, a.eta, a.stop, {"solver.start_steady": True}, fmu=a.fmu)
+    r = common.simulate(a.rpm, a.eta, a.stop, common.start(a), fmu=a.fmu)
     return common.steady(r, a.discard), r
 
 

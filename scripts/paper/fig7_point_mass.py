@@ -36,7 +36,7 @@ def main():
     fs, asp = p.subplots(2, 2, figsize=(14, 6), sharex=True)
     rows = []
     for j, (model, name) in enumerate(VARIANTS):
-        r = common.simulate(a.rpm, a.eta, a.stop, {"solver.start_steady": True, "casing.model": model},
+        r = common.simulate(a.rpm, a.eta, a.stop, common.start(a, **{"casing.model": model}),
                             fmu=a.fmu)
         s = common.steady(r, a.discard)
         frac, note = contact_note(s["rub.contact"] > 0.5)

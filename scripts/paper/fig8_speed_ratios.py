@@ -26,8 +26,8 @@ ETAS = (-1.9, -1.8, -1.7, -1.6, -1.5, 1.5, 1.6, 1.7, 1.8, 1.9)
 
 
 def case(arg):
-    rpm, eta, stop, discard, fmu = arg
-    r = common.simulate(rpm, eta, stop, {"solver.start_steady": True},
+    rpm, eta, stop, discard, fmu, sv = arg
+    r = common.simulate(rpm, eta, stop, sv,
                         outputs=["disc[1].ux", "disc[1].uy", "rub.contact", "rub.normal_force"], fmu=fmu)
     s = common.steady(r, discard)
     return {"ux": s["disc[1].ux"], "uy": s["disc[1].uy"],
@@ -43,7 +43,7 @@ def main():
     ap.add_argument("--etas", type=float, nargs="+", default=list(ETAS))
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
-    res = common.pmap(case, [(a.rpm, e, a.stop, a.discard, a.fmu) for e in a.etas], a.workers,
+    res = common.pmap(case, [(a.rpm, e, a.stop, a.discard, a.fmu, common.start(a)) for e in a.etas], a.workers,
                       label="fig8 ")
     p = common.plt()
     n = len(a.etas)

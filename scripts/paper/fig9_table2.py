@@ -58,8 +58,8 @@ def main():
           f"peak F_N = {fn.max():.1f} N, RMS {np.sqrt(np.mean(fn ** 2)):.2f} N")
     f, A = common.spectrum(s["disc[1].ux"])
     for name, fl in common.freq_lines(a.rpm, a.eta).items():
-        i = int(round(fl / f[1]))
-        print(f"  {name:7s} {fl:8.2f} Hz: disc 1 ux amplitude {A[max(i - 1, 0):i + 2].max() * common.UM:.3f} um")
+        print(f"  {name:7s} {fl:8.2f} Hz: disc 1 ux amplitude "
+              f"{common.line_amplitude(f, A, fl) * common.UM:.3f} um")
     print(f"wrote {a.out}/fig9_table2.csv, fig9_{{waveform,orbit,spectrum}}.png")
     return 0
 
