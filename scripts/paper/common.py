@@ -44,6 +44,12 @@ def parser(doc, **defaults):
     return ap
 
 
+def clearance_text(a):
+    """'c = 100 um' (the default) or the --clearance given, for titles."""
+    c = getattr(a, "clearance", None)
+    return f"c = {(1e-4 if c is None else c) * 1e6:g} um"
+
+
 def start(a, **extra):
     """Start values shared by the figure scripts: the linear steady state as initial condition,
     the --clearance option if given, and any extra name=value pairs."""
@@ -215,4 +221,5 @@ def spec_plot(ax, f, A, *args, **kw):
         ax.semilogy(f, A, *args, **kw)
     else:
         ax.plot(f, A, *args, **kw)
-        ax.text(0.5, 0.5, "signal identically zero", transform=ax.transAxes, ha="center")
+        ax.text(0.5, 0.92, f"{kw.get('label', 'signal')} identically zero", transform=ax.transAxes,
+                ha="center", va="top", fontsize=8)

@@ -112,7 +112,8 @@ def main():
     fig.colorbar(m, ax=ax, label="log10 amplitude of disc 1 ux (um)", pad=0.01)
     for n in failed:
         ax.axhspan(n - a.rpm_step / 2, n + a.rpm_step / 2, color="0.6")
-        ax.text(a.fmax * 0.98, n, "diverged / failed", ha="right", va="center", fontsize=7)
+        if n - a.rpm_step not in failed:  # one label per band of adjacent failed speeds
+            ax.text(a.fmax * 0.98, n, "step refused: diverged", ha="right", va="bottom", fontsize=7)
     sp = np.array([rpms[0], rpms[-1]])
     for name in ORDERS:
         col, ls = STYLE[name]
@@ -126,9 +127,8 @@ def main():
     ax.set_ylim(rpms[0] - a.rpm_step / 2, rpms[-1] + a.rpm_step / 2)
     ax.set_xlabel(f"frequency (Hz), resolution {f[1]:.2f} Hz")
     ax.set_ylabel("LP speed (rev/min)")
-    c_txt = f"c = {a.clearance * 1e6:g} um" if a.clearance is not None else "c = 100 um"
     ax.set_title(f"cascade of disc 1 ux, eta = {a.eta}, "
-                 f"{'rub off' if a.no_rub else 'rub on, ' + c_txt} "
+                 f"{'rub off' if a.no_rub else 'rub on, ' + common.clearance_text(a)} "
                  f"(contact at {len(rub)} of {len(rpms)} speeds)", fontsize=10)
     n_ok = [n for n, r in zip(rpms, res) if "error" not in r]
     for name in ("f1", "f2", "f2-f1", "2f1-f2", "f1+f2", "2f1"):

@@ -90,7 +90,7 @@ def main():
     s, r = run(a)
     common.save_csv(os.path.join(a.out, "fig5_2300rpm.csv"), {n: r[n] for n in r.dtype.names})
     frac, note = contact_note(s["rub.contact"] > 0.5)
-    head = f"{a.rpm:.0f} rev/min, eta = {a.eta}: {note}"
+    head = f"{a.rpm:.0f} rev/min, eta = {a.eta}, {common.clearance_text(a)}: {note}"
     p = common.plt()
     fig, axw = p.subplots(2, 1, figsize=(10, 6), sharex=True)
     fig2, axo = p.subplots(1, 2, figsize=(10, 5))

@@ -2,9 +2,11 @@
 """Fig. 6: torsional response at 2300 rev/min, eta = -1.7 (the Fig. 5 case).
 
 Waveforms of the torsional twist disc[1].rz (LP compressor disc) and disc[3].rz (HP compressor
-disc), and the rim displacement R_d * theta (R_d = 0.2331 m) of disc 1 compared with its lateral
-displacement amplitude |u| = sqrt(ux^2 + uy^2), to show the size of the torsional motion
-relative to the lateral one.
+disc), and the rim displacement of disc 1, R_d * (theta - mean theta) (R_d = 0.2331 m: the
+torsional vibration about the static twist that the mean rub torque sets), compared with its
+lateral whirl radius |u| = sqrt(ux^2 + uy^2): the comparison the paper's conclusion 2 needs,
+since radians and metres do not compare directly. Both are compared as peaks over the kept
+window.
 
 Signal processing: 3 s simulated from the linear steady state (solver.start_steady = true),
 1e-4 s communication step; the first 1 s is discarded as transient (the slowest mode decays at
@@ -30,7 +32,8 @@ def main():
     os.makedirs(a.out, exist_ok=True)
     s, _ = run(a)
     t = s["time"]
-    rim = common.R_DISC * s["disc[1].rz"]
+    theta = s["disc[1].rz"]
+    rim = common.R_DISC * (theta - theta.mean())
     lat = np.hypot(s["disc[1].ux"], s["disc[1].uy"])
     common.save_csv(os.path.join(a.out, "fig6_torsion.csv"),
                     {"time": t, "disc1_rz_rad": s["disc[1].rz"], "disc3_rz_rad": s["disc[3].rz"],
@@ -43,7 +46,7 @@ def main():
     ax[0].set_ylabel("disc 1 rz (urad)\nLP compressor")
     ax[1].plot(t[show], s["disc[3].rz"][show] * 1e6, "C4", lw=0.8)
     ax[1].set_ylabel("disc 3 rz (urad)\nHP compressor")
-    ax[2].plot(t[show], np.abs(rim[show]) * common.UM, "C2", lw=0.8, label="|R_d theta| disc 1 rim")
+    ax[2].plot(t[show], np.abs(rim[show]) * common.UM, "C2", lw=0.8, label="|R_d (theta - mean)| disc 1 rim")
     ax[2].plot(t[show], lat[show] * common.UM, "C0", lw=0.8, label="lateral |u| disc 1")
     if np.any(np.abs(rim) > 0):
         ax[2].set_yscale("log")
@@ -65,19 +68,20 @@ def main():
     ax[3].legend(fontsize=8)
     ax[3].grid(alpha=0.3, which="both")
     common.mark_lines(ax[3], lines, fmax)
-    fig.suptitle(f"Fig. 6 torsion: {a.rpm:.0f} rev/min, eta = {a.eta}: {note}", fontsize=10)
+    fig.suptitle(f"Fig. 6 torsion: {a.rpm:.0f} rev/min, eta = {a.eta}, {common.clearance_text(a)}: {note}", fontsize=10)
     fig.tight_layout()
     fig.savefig(os.path.join(a.out, "fig6_torsion.png"), dpi=120)
     print(f"{a.rpm:.0f} rev/min, eta = {a.eta}: {note}")
     print(f"peak |disc 1 rz| = {np.abs(s['disc[1].rz']).max():.3e} rad, "
           f"peak |disc 3 rz| = {np.abs(s['disc[3].rz']).max():.3e} rad")
-    print(f"peak rim displacement R_d*theta = {np.abs(rim).max() * common.UM:.4f} um vs "
+    print(f"mean twist of disc 1 {theta.mean():.3e} rad (rim {common.R_DISC * theta.mean() * common.UM:.3f} um)")
+    print(f"peak rim vibration R_d*(theta - mean) = {np.abs(rim).max() * common.UM:.4f} um vs "
           f"peak lateral amplitude {lat.max() * common.UM:.3f} um "
           f"(ratio {np.abs(rim).max() / max(lat.max(), 1e-30):.2e})")
     if frac == 0:
         print("note: without contact there is no rub torque, and the unbalance alone does not excite "
-              "torsion in this model, so both twists are identically zero; run with --rpm 3000 for a "
-              "rubbing case")
+              "torsion in this model, so both twists are identically zero; run with --rpm 3000 or a "
+              "smaller --clearance for a rubbing case")
     print(f"wrote {a.out}/fig6_torsion.csv, fig6_torsion.png")
     return 0
 

@@ -54,7 +54,8 @@ def main():
               f"peak |casing| {pk['casing_peak_um']:.3f} um, peak F_N {pk['peak_normal_force_N']:.2f} N")
     common.save_csv(os.path.join(a.out, "fig7_peaks.csv"), {k: [r[k] for r in rows] for k in rows[0]})
     for fg, nm in ((fw, "waveform"), (fo, "orbit"), (fs, "spectrum")):
-        fg.suptitle(f"Fig. 7 {nm}: {a.rpm:.0f} rev/min, eta = {a.eta}; point-mass vs beam casing",
+        fg.suptitle(f"Fig. 7 {nm}: {a.rpm:.0f} rev/min, eta = {a.eta}, {common.clearance_text(a)}; "
+                    "point-mass vs beam casing",
                     fontsize=10)
         fg.tight_layout()
         fg.savefig(os.path.join(a.out, f"fig7_{nm}.png"), dpi=120)

@@ -72,7 +72,8 @@ def main():
               f"peak F_N = {r['fn']:.1f} N")
     for k in range(n, nrow * ncol):
         axs[k // ncol][k % ncol].axis("off")
-    fig.suptitle(f"Fig. 8: disc 1 orbits (um) at {a.rpm:.0f} rev/min for several speed ratios "
+    fig.suptitle(f"Fig. 8: disc 1 orbits (um) at {a.rpm:.0f} rev/min, {common.clearance_text(a)}, "
+                 "for several speed ratios "
                  f"(negative: counter-rotation)", fontsize=10)
     fig.tight_layout()
     fig.savefig(os.path.join(a.out, "fig8_orbits.png"), dpi=120)

@@ -33,7 +33,7 @@ def main():
     s, r = run(a)
     common.save_csv(os.path.join(a.out, "fig9_table2.csv"), {n: r[n] for n in r.dtype.names})
     frac, note = contact_note(s["rub.contact"] > 0.5)
-    head = f"Table 2 case, {a.rpm:.0f} rev/min, eta = {a.eta}: {note}"
+    head = f"Table 2 case, {a.rpm:.0f} rev/min, eta = {a.eta}, {common.clearance_text(a)}: {note}"
     p = common.plt()
     fw, aw = p.subplots(3, 1, figsize=(10, 8), sharex=True)
     fo, ao = p.subplots(1, 2, figsize=(10, 5))
