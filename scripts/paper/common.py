@@ -66,14 +66,29 @@ def speeds(rpm, eta):
 
 
 def simulate(rpm, eta, stop=3.0, start_values=None, outputs=OUTPUTS, fmu=FMU, dt=DT):
-    """Simulate one case; returns fmpy's structured result array (field 'time' + outputs)."""
+    """Simulate one case; returns fmpy's structured result array (field 'time' + outputs).
+
+    If the FMU refuses a step (fmi2Discard: the response diverged) or reports an error, the
+    exception raised carries the FMU's own message, not only fmpy's status code."""
     from fmpy import simulate_fmu
     w_lp, w_hp = speeds(rpm, eta)
     sv = {"lp.speed": w_lp, "hp.speed": w_hp}
     if start_values:
         sv.update(start_values)
-    return simulate_fmu(fmu, stop_time=stop, output_interval=dt, start_values=sv,
-                        output=list(outputs))
+    problems = []
+
+    def logger(_env, _name, status, _category, message):
+        if status >= 2:  # fmi2Discard, fmi2Error, fmi2Fatal
+            problems.append(message.decode(errors="replace") if isinstance(message, bytes)
+                            else str(message))
+
+    try:
+        return simulate_fmu(fmu, stop_time=stop, output_interval=dt, start_values=sv,
+                            output=list(outputs), debug_logging=True, logger=logger)
+    except Exception as e:
+        if problems:
+            raise RuntimeError(problems[0]) from e
+        raise
 
 
 def steady(r, discard):
