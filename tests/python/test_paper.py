@@ -92,7 +92,8 @@ def test_conclusion_2_torsion_against_lateral_under_rub(cases):
     lateral whirl radius sqrt(ux^2 + uy^2), both as the peak over the kept window.
 
     The paper (conclusion 2) finds the torsional response larger than the lateral one. Our model
-    gives the opposite at the Table 2 case: the rim twist is about 0.7 of the lateral radius.
+    gives the opposite at the Table 2 case: the rim vibration is about 0.62 of the lateral radius
+    (with an 8 um clearance at 2300 rev/min it is 1.9: see docs/paper-reproduction.md).
     This test asserts what our model gives; docs/paper-reproduction.md discusses it."""
     rub, free = cases["rub"], cases["free"]
     theta = rub["disc[1].rz"]
@@ -157,3 +158,20 @@ def test_fig4_cascade_peaks_at_campbell_resonances(fmu, tmp_path):
         # Resonance amplification: the peak stands well above the window's edges.
         edges = amp[np.flatnonzero(window)[[0, -1]]]
         assert amp[i] > 2 * edges.max(), (c, amp[i], edges)
+
+
+def test_torsion_exceeds_lateral_when_rub_repeats_near_the_torsion_mode(fmu):
+    """The 8 um variant at 2300 rev/min (docs/paper-reproduction.md, Fig. 6): the rub impacts
+    repeat at f2 - f1 = 26.8 Hz, next to the first LP torsion mode (24.27 Hz, Table 1), and there
+    the rim vibration exceeds the lateral whirl, as in the paper's conclusion 2."""
+    w = 2300 * np.pi / 30
+    sv = {"lp.speed": w, "hp.speed": -1.7 * w, "solver.start_steady": True, "rub.clearance": 8e-6}
+    r = simulate_fmu(fmu, stop_time=3.0, output_interval=DT, start_values=sv, output=OUT)
+    keep = r["time"] >= 1.0
+    theta = np.asarray(r["disc[1].rz"][keep], dtype=float)
+    lateral = np.hypot(r["disc[1].ux"][keep], r["disc[1].uy"][keep])
+    assert np.any(r["rub.contact"][keep])
+    assert common.R_DISC * np.abs(theta - theta.mean()).max() > 1.2 * lateral.max()
+    f, A = common.spectrum(theta)
+    f12 = 0.7 * 2300 / 60
+    assert abs(f[np.argmax(A)] - f12) <= 2 * f[1], (f[np.argmax(A)], f12)
