@@ -62,9 +62,9 @@ EXPOSED = {
 # are the FMU's defaults, so that the system does not depend on them), the run-up for the spools.
 ROTOR_TABLE2 = {"rub.enabled": True, "rub.stiffness": 8e6, "rub.friction": 0.3,
                 "rub.clearance": 1e-4, "rub.casing_offset_x": 8e-5, "rub.casing_offset_y": 0.0,
-                "disc[1].unbalance": 156e-6, "disc[2].unbalance": 156e-6,
-                "disc[3].unbalance": 156e-6, "disc[4].unbalance": 156e-6,
                 "solver.start_steady": True}
+# (The unbalances, 156e-6 kg m on each disc in Table 2, are inputs of the rotor FMU, not
+# parameters; unconnected, they stay at their start values, which are Table 2's.)
 STOP_TIME = 20.0
 # In initialisation order: the spools' initial speeds (their steady state) set the rotor's.
 COMPONENTS = {"spools": "resources/SpoolDynamics.fmu", "rotor": "resources/DualRotorCasing.fmu"}

@@ -20,6 +20,7 @@ step) and prints a summary. Usage: run_engine.py [--ssp FILE] [--out DIR] [--sto
 [--set component.variable=value ...] [--tag NAME]
 """
 import argparse
+import contextlib
 import csv
 import math
 import os
@@ -111,12 +112,23 @@ class Component:
 
     def set(self, name, value):
         v = self.vars[name]
-        if v.type == "Boolean":
-            self.slave.setBoolean([v.valueReference], [bool(value)])
-        elif v.type == "Integer":
-            self.slave.setInteger([v.valueReference], [int(value)])
-        else:
-            self.slave.setReal([v.valueReference], [float(value)])
+        with self.refusal():
+            if v.type == "Boolean":
+                self.slave.setBoolean([v.valueReference], [bool(value)])
+            elif v.type == "Integer":
+                self.slave.setInteger([v.valueReference], [int(value)])
+            else:
+                self.slave.setReal([v.valueReference], [float(value)])
+
+    @contextlib.contextmanager
+    def refusal(self):
+        """Turn a refused FMI call into StepRefused carrying the FMU's last message."""
+        from fmpy.fmi1 import FMICallException
+        try:
+            yield
+        except FMICallException as e:
+            last = self.messages[-1][1] if self.messages else str(e)
+            raise StepRefused(f"{self.name}: {last}") from e
 
     def get(self, name):
         v = self.vars[name]
@@ -127,12 +139,8 @@ class Component:
         return self.slave.getReal([v.valueReference])[0]
 
     def step(self, t, h):
-        from fmpy.fmi1 import FMICallException
-        try:
+        with self.refusal():
             self.slave.doStep(currentCommunicationPoint=t, communicationStepSize=h)
-        except FMICallException as e:
-            last = self.messages[-1][1] if self.messages else str(e)
-            raise StepRefused(f"{self.name}: {last}") from e
 
 
 class Master:
@@ -210,8 +218,11 @@ class Master:
                         c.slave.setFMUstate(states[n])
                     guess = y_new
             except StepRefused as e:
+                # Roll back what can be rolled back (after fmi2Error an FMU only allows
+                # fmi2Reset or fmi2FreeInstance), keep the accepted steps, stop.
                 for n, c in self.c.items():
-                    c.slave.setFMUstate(states[n])
+                    with contextlib.suppress(Exception):
+                        c.slave.setFMUstate(states[n])
                 stats["refused"] = f"t = {t:.4f} s: {e}"
                 break
             finally:
@@ -224,7 +235,8 @@ class Master:
             if on_step:
                 on_step(k + 1, n_steps)
         for comp in self.c.values():
-            comp.slave.terminate()
+            with contextlib.suppress(Exception):  # an instance in error may refuse it
+                comp.slave.terminate()
             comp.slave.freeInstance()
         return rows, stats
 
