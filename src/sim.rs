@@ -65,7 +65,24 @@ pub const REFACTOR_RELATIVE: f64 = 0.05;
 /// Speed (rad/s) below which the refactorisation threshold stops shrinking.
 const REFACTOR_FLOOR: f64 = 10.0;
 /// Displacement magnitude (m) beyond which a step counts as diverged.
-const DIVERGED_DISPLACEMENT: f64 = 1.0;
+pub const DIVERGED_DISPLACEMENT: f64 = 1.0;
+/// A step is refused when the rub penetration exceeds this many clearances and
+/// [`PENETRATION_LIMIT_FLOOR`]: the penalty law models local contact deformation, orders of
+/// magnitude below the clearance (14 um against 100 um at the Table 2 peak).
+pub const PENETRATION_LIMIT_FACTOR: f64 = 10.0;
+/// Penetration (m) below which no step is refused, however small the clearance.
+pub const PENETRATION_LIMIT_FLOOR: f64 = 1e-3;
+/// Most internal steps one communication step may take (about 15 minutes of computing).
+pub const MAX_SUBSTEPS: f64 = 1e8;
+/// Shortest communication step (s): below it `1 / (beta h^2)` loses all precision and soon
+/// overflows.
+pub const MIN_STEP: f64 = 1e-12;
+/// Magnitude beyond which a number in a restored state is refused as implausible.
+const STATE_LIMIT: f64 = 1e100;
+
+fn penetration_limit(clearance: f64) -> f64 {
+    (PENETRATION_LIMIT_FACTOR * clearance).max(PENETRATION_LIMIT_FLOOR)
+}
 
 #[derive(Debug, Clone, PartialEq)]
 pub enum SimError {
@@ -85,6 +102,24 @@ pub enum SimError {
     Diverged {
         t: f64,
         max_displacement: f64,
+    },
+    /// The disc went absurdly far into the casing: the penalty law is outside its range.
+    Penetration {
+        t: f64,
+        penetration: f64,
+        clearance: f64,
+        stiffness: f64,
+    },
+    /// The initial state (rest or the linear steady response) is not finite.
+    NonFiniteStart,
+    /// A communication step would need more internal steps than [`MAX_SUBSTEPS`].
+    TooManySubsteps {
+        h_comm: f64,
+        step: f64,
+    },
+    /// A communication step shorter than [`MIN_STEP`].
+    StepTooShort {
+        h_comm: f64,
     },
     /// The effective matrix could not be factorised.
     Singular {
@@ -118,6 +153,36 @@ impl fmt::Display for SimError {
                 f,
                 "the response diverged at t = {t} s (displacement {max_displacement:.3e} m): check \
                  the speeds, unbalances and rub stiffness, or reduce `solver.step`"
+            ),
+            SimError::Penetration {
+                t,
+                penetration,
+                clearance,
+                stiffness,
+            } => write!(
+                f,
+                "the rub penetration reached {penetration:.3e} m at t = {t} s, more than \
+                 {PENETRATION_LIMIT_FACTOR} times the clearance {clearance:.3e} m (and more than \
+                 {PENETRATION_LIMIT_FLOOR} m): the penalty rub law is far outside its range; \
+                 lower the unbalances or the speeds, or raise `rub.stiffness` (now \
+                 {stiffness:.3e} N/m)"
+            ),
+            SimError::NonFiniteStart => write!(
+                f,
+                "the initial state is not finite: the stiffness, damping and mass parameters \
+                 give no usable linear system at these speeds"
+            ),
+            SimError::TooManySubsteps { h_comm, step } => write!(
+                f,
+                "a communication step of {h_comm:e} s needs {:.3e} internal steps of \
+                 `solver.step` = {step:e} s, more than {MAX_SUBSTEPS:e}: use shorter \
+                 communication steps",
+                h_comm / step
+            ),
+            SimError::StepTooShort { h_comm } => write!(
+                f,
+                "a communication step of {h_comm:e} s is shorter than {MIN_STEP:e} s, the \
+                 shortest step the integrator takes: merge it into the next step"
             ),
             SimError::Singular { h } => {
                 write!(f, "the effective matrix is singular for step {h} s")
@@ -434,6 +499,10 @@ impl Simulation {
         self.m_inv = faer::linalg::solvers::DenseSolveCore::inverse(&llt);
         self.inputs_changed = false;
         self.state.a.copy_from(&rhs);
+        let finite = |m: &Mat<f64>| m.col_as_slice(0).iter().all(|x| x.is_finite());
+        if !(finite(&self.state.u) && finite(&self.state.v) && finite(&self.state.a)) {
+            return Err(SimError::NonFiniteStart);
+        }
         self.state.t = t0;
         self.cache.clear();
         self.factor(self.config.step, self.state.omega)?;
@@ -545,13 +614,30 @@ impl Simulation {
     /// sub-steps. On failure the state stays at the last completed sub-step and the error says
     /// why; [`Self::time`] is then the last successful time.
     pub fn advance(&mut self, tc: f64, h_comm: f64) -> Result<(), SimError> {
-        let nsub = ((h_comm / self.config.step) - 1e-9).ceil().max(1.0) as usize;
+        let nsub = self.substeps(h_comm)?;
         let h = h_comm / nsub as f64;
         for k in 1..=nsub {
             let t1 = tc + h_comm * (k as f64 / nsub as f64);
             self.substep(h, t1)?;
         }
         Ok(())
+    }
+
+    /// The number of internal steps for a communication step `h_comm`, `ceil(h_comm / step)`;
+    /// an error below [`MIN_STEP`] or beyond [`MAX_SUBSTEPS`].
+    pub fn substeps(&self, h_comm: f64) -> Result<usize, SimError> {
+        if h_comm < MIN_STEP {
+            return Err(SimError::StepTooShort { h_comm });
+        }
+        let n = ((h_comm / self.config.step) - 1e-9).ceil().max(1.0);
+        if n.is_finite() && n <= MAX_SUBSTEPS {
+            Ok(n as usize)
+        } else {
+            Err(SimError::TooManySubsteps {
+                h_comm,
+                step: self.config.step,
+            })
+        }
     }
 
     /// One integrator step of size h ending at t1.
@@ -645,6 +731,7 @@ impl Simulation {
             while r.norm() > tol(&z) {
                 it += 1;
                 if it > NEWTON_MAX_ITER || !r.norm().is_finite() {
+                    self.p_next = p1;
                     return Err(SimError::NewtonDiverged {
                         t: t1,
                         iterations: it - 1,
@@ -653,6 +740,7 @@ impl Simulation {
                 }
                 let jac = Mat5::identity() + pcc * (g.stiffness + g.damping * c1);
                 let Some(dz) = jac.lu().solve(&(-r)) else {
+                    self.p_next = p1;
                     return Err(SimError::NewtonDiverged {
                         t: t1,
                         iterations: it,
@@ -673,6 +761,15 @@ impl Simulation {
                     }
                     lambda *= 0.5;
                 }
+            }
+            if g.penetration > penetration_limit(law.clearance) {
+                self.p_next = p1;
+                return Err(SimError::Penetration {
+                    t: t1,
+                    penetration: g.penetration,
+                    clearance: law.clearance,
+                    stiffness: law.stiffness,
+                });
             }
             for j in 0..5 {
                 p1[(rd.col + j, 0)] = g.force[j];
@@ -963,6 +1060,24 @@ impl Simulation {
         if let Some(bad) = x.iter().position(|v| !v.is_finite()) {
             return Err(SimError::BadState(format!("number {bad} is not finite")));
         }
+        // Finite but absurd numbers would make the outputs overflow: displacements as large as
+        // a diverged step's are refused, everything else beyond STATE_LIMIT.
+        let (u0, u1) = (5, 5 + n);
+        if let Some(bad) = x[u0..u1]
+            .iter()
+            .position(|v| v.abs() > DIVERGED_DISPLACEMENT)
+        {
+            return Err(SimError::BadState(format!(
+                "displacement {bad} = {:e} m is beyond {DIVERGED_DISPLACEMENT} m",
+                x[u0 + bad]
+            )));
+        }
+        if let Some(bad) = x.iter().position(|v| v.abs() > STATE_LIMIT) {
+            return Err(SimError::BadState(format!(
+                "number {bad} = {:e} is implausibly large",
+                x[bad]
+            )));
+        }
         let mut it = x.iter().copied();
         let mut next = || it.next().expect("length checked");
         let (t, p0, p1, w0, w1) = (next(), next(), next(), next(), next());
@@ -999,12 +1114,15 @@ impl Simulation {
             regularisation: next(),
         };
         let changed = next() != 0.0;
-        if law.stiffness < 0.0
+        if !(0.0..=MAX_RUB_STIFFNESS).contains(&law.stiffness)
             || law.friction < 0.0
             || law.clearance <= 0.0
             || law.regularisation <= 0.0
         {
             return Err(SimError::BadState("rub settings out of range".into()));
+        }
+        for w in speed {
+            check_speed("state input speed", w)?;
         }
         if vecs[0].iter().any(|u| *u < 0.0) {
             return Err(SimError::BadState("negative unbalance".into()));
@@ -1053,3 +1171,8 @@ fn check_speed(name: &str, v: f64) -> Result<(), SimError> {
 
 /// Largest spool speed accepted (rad/s): about 95 000 rev/min.
 pub const MAX_SPEED: f64 = 1e4;
+
+/// Largest rub contact stiffness accepted (N/m). Contact stiffnesses of rubbing discs and
+/// casings lie around 1e6 to 1e9 N/m (the paper's Table 2: 8e6 N/m); beyond 1e10 N/m the
+/// contact oscillates far faster than any internal step resolves.
+pub const MAX_RUB_STIFFNESS: f64 = 1e10;

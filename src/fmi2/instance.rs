@@ -3,14 +3,14 @@
 
 use std::collections::HashSet;
 use std::ffi::CString;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
 use super::ffi::{Fmi2CallbackLogger, Fmi2ComponentEnvironment, Fmi2Status};
 use super::state;
 use crate::model::geometry::{CasingModel, DEFAULT_GEOMETRY_JSON, Geometry, TorsionBc};
 use crate::model::{Dof, Structure};
-use crate::sim::{MAX_SPEED, SimConfig, Simulation};
+use crate::sim::{MAX_RUB_STIFFNESS, MAX_SPEED, SimConfig, SimError, Simulation};
 use crate::vars::GUID;
 use crate::vars::table::{
     self, Axis, BEARINGS, CASING_NODES, Causality, Comp, DISCS, HP_NODES, LOG_CATEGORIES, LP_NODES,
@@ -139,6 +139,19 @@ pub enum Value {
     Str(String),
 }
 
+impl std::fmt::Display for Value {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            // Plain for everyday magnitudes, scientific otherwise (1e12, 1e-9, 1e300).
+            Value::Real(x) if *x == 0.0 || (1e-3..1e6).contains(&x.abs()) => write!(f, "{x}"),
+            Value::Real(x) => write!(f, "{x:e}"),
+            Value::Integer(x) => write!(f, "{x}"),
+            Value::Boolean(x) => write!(f, "{x}"),
+            Value::Str(x) => write!(f, "{x:?}"),
+        }
+    }
+}
+
 /// Copied logger callback and the debug-logging settings.
 pub struct Logger {
     pub callback: Fmi2CallbackLogger,
@@ -149,19 +162,24 @@ pub struct Logger {
 }
 
 impl Logger {
-    /// Log `message` under `category`. Errors and fatals always go out; the rest only with
-    /// debug logging on and the category enabled. `#` is FMI's escape: written `##`.
-    /// Whether a message of this status and category would be passed on.
+    /// Whether a message of this status and category would be passed on. Errors and fatals
+    /// always go out; warnings and discards unless their category was switched off with
+    /// fmi2SetDebugLogging (they say why a call did not fully succeed); the rest only with
+    /// debug logging on and the category enabled.
     pub fn enabled(&self, status: Fmi2Status, category: &str) -> bool {
+        let on = || {
+            LOG_CATEGORIES
+                .iter()
+                .position(|(c, _)| *c == category)
+                .is_some_and(|i| self.categories[i])
+        };
         self.callback.is_some()
             && (status >= Fmi2Status::Error
-                || (self.debug
-                    && LOG_CATEGORIES
-                        .iter()
-                        .position(|(c, _)| *c == category)
-                        .is_some_and(|i| self.categories[i])))
+                || (matches!(status, Fmi2Status::Warning | Fmi2Status::Discard) && on())
+                || (self.debug && on()))
     }
 
+    /// Log `message` under `category` if [`Self::enabled`]. `#` is FMI's escape: written `##`.
     pub fn log(&self, status: Fmi2Status, category: &str, message: &str) {
         let Some(cb) = self.callback else { return };
         if !self.enabled(status, category) {
@@ -352,21 +370,28 @@ impl Instance {
     /// Validate a value for a variable; the message names the variable.
     fn validate(s: &VarSpec, v: &Value) -> R<()> {
         let name = &s.name;
-        let bad = |why: &str| error(format!("`{name}` = {v:?}: {why}"));
+        let bad = |why: &str| error(format!("`{name}` = {v}: {why}"));
         match (s.var, v) {
             (_, Value::Real(x)) if !x.is_finite() => bad("must be a finite number"),
             (Var::Speed(Rotor::Lp), Value::Real(x)) if *x < 0.0 || *x > MAX_SPEED => bad(&format!(
-                "the LP speed defines +z: it must lie in [0, {MAX_SPEED}] rad/s"
+                "the LP speed defines +z: it must lie in [0, {MAX_SPEED}] rad/s ({:.0} rev/min)",
+                MAX_SPEED * 30.0 / std::f64::consts::PI
             )),
             (Var::Speed(Rotor::Hp), Value::Real(x)) if x.abs() > MAX_SPEED => bad(&format!(
-                "must lie in [-{MAX_SPEED}, {MAX_SPEED}] rad/s (negative: counter-rotation)"
+                "must lie in [-{MAX_SPEED}, {MAX_SPEED}] rad/s (+-{:.0} rev/min; negative: \
+                 counter-rotation)",
+                MAX_SPEED * 30.0 / std::f64::consts::PI
             )),
             (Var::Unbalance(_), Value::Real(x)) if *x < 0.0 || *x > 1.0 => {
                 bad("must lie in [0, 1] kg m (the direction is the unbalance phase)")
             }
-            (Var::RubStiffness | Var::RubFriction, Value::Real(x)) if *x < 0.0 => {
-                bad("must be >= 0")
+            (Var::RubStiffness, Value::Real(x)) if !(0.0..=MAX_RUB_STIFFNESS).contains(x) => {
+                bad(&format!(
+                    "must lie in [0, {MAX_RUB_STIFFNESS:e}] N/m (rubbing contacts: about 1e6 to \
+                     1e9 N/m; the paper's Table 2: 8e6 N/m)"
+                ))
             }
+            (Var::RubFriction, Value::Real(x)) if *x < 0.0 => bad("must be >= 0"),
             (Var::RubClearance | Var::RubRegularisation, Value::Real(x)) if *x <= 0.0 => {
                 bad("must be > 0")
             }
@@ -601,30 +626,54 @@ impl Instance {
             Value::Str(s) => s.clone(),
             _ => String::new(),
         };
+        // The default name needs no file: the same geometry is bundled in the binary.
+        let default =
+            matches!(&Self::var_spec(Var::Geometry).start, Some(Start::String(d)) if *d == name);
+        let bundled = |why: String| {
+            self.logger.log(
+                Fmi2Status::Warning,
+                "logStatusWarning",
+                &format!("{why}; using the bundled default geometry"),
+            );
+            interface().1.clone()
+        };
+        let load = |file: &Path| {
+            Geometry::from_file(file).map_err(|e| {
+                (
+                    Fmi2Status::Error,
+                    format!("`model.geometry` = \"{name}\" ({}): {e}", file.display()),
+                )
+            })
+        };
         let path = PathBuf::from(&name);
         let mut g = if path.is_absolute() {
-            Geometry::from_file(&path)
-                .map_err(|e| (Fmi2Status::Error, format!("model.geometry: {e}")))?
+            load(&path)?
         } else {
             match &self.resources {
-                Ok(Some(dir)) => Geometry::from_file(&dir.join(&path))
-                    .map_err(|e| (Fmi2Status::Error, format!("model.geometry: {e}")))?,
-                // Without resources the bundled copy of the default geometry serves.
-                Ok(None) if name == "default-geometry.json" => interface().1.clone(),
+                Ok(Some(dir)) => {
+                    let file = dir.join(&path);
+                    if default && !file.is_file() {
+                        bundled(format!("{} does not exist", file.display()))
+                    } else {
+                        load(&file)?
+                    }
+                }
+                // Without resources (fmusim passes NULL) the bundled default serves.
+                Ok(None) if default => interface().1.clone(),
                 Ok(None) => {
                     return error(format!(
-                        "model.geometry = `{name}` is relative, but the importer gave no resource location"
+                        "`model.geometry` = \"{name}\" names a file in the FMU's resources/, but \
+                         the importer gave no resource location (fmuResourceLocation is NULL): \
+                         give the file's absolute path instead"
                     ));
                 }
-                Err(e) if name == "default-geometry.json" => {
-                    self.logger.log(
-                        Fmi2Status::Warning,
-                        "logStatusWarning",
-                        &format!("{e}; using the bundled default geometry"),
-                    );
-                    interface().1.clone()
+                Err(e) if default => bundled(e.clone()),
+                Err(e) => {
+                    return error(format!(
+                        "`model.geometry` = \"{name}\" names a file in the FMU's resources/, but \
+                         {e}: give the file's absolute path instead"
+                    ));
                 }
-                Err(e) => return error(format!("model.geometry = `{name}`: {e}")),
             }
         };
         // The interface is fixed: the geometry must have its sizes.
@@ -775,10 +824,17 @@ impl Instance {
                 "the step to t = {t1} s goes past stopTime = {stop} s"
             ));
         }
+        let from = self.time;
+        if from + h == from {
+            return error(format!(
+                "communicationStepSize = {h:e} s is below the resolution of the time t = {from:e} s"
+            ));
+        }
         self.ensure_sim()?;
         let sim = self.sim.as_mut().expect("built");
+        sim.substeps(h)
+            .map_err(|e| (Fmi2Status::Error, e.to_string()))?;
         let was_in_contact = sim.rub_state().in_contact;
-        let from = self.time;
         match sim.advance(from, h) {
             Ok(()) => {
                 self.time = from + h;
@@ -805,11 +861,54 @@ impl Instance {
                 Err((
                     Fmi2Status::Discard,
                     format!(
-                        "step from t = {from} s by {h} s refused at t = {} s: {e}",
-                        self.last_successful_time
+                        "step from t = {from} s by {h} s refused at t = {} s (the state stays \
+                         there: fmi2GetRealStatus(fmi2LastSuccessfulTime)): {e}{}; restore an FMU \
+                         state saved before to go on",
+                        self.last_successful_time,
+                        self.hint(&e)
                     ),
                 ))
             }
+        }
+    }
+
+    /// The current values behind a refused step, so that the message says what to change.
+    fn hint(&self, e: &SimError) -> String {
+        let largest_unbalance = || {
+            (0..DISCS)
+                .map(|k| (k, self.var_real(Var::Unbalance(k))))
+                .fold((0, f64::NEG_INFINITY), |m, x| if x.1 > m.1 { x } else { m })
+        };
+        let speeds = format!(
+            "`lp.speed` = {} rad/s, `hp.speed` = {} rad/s",
+            Value::Real(self.var_real(Var::Speed(Rotor::Lp))),
+            Value::Real(self.var_real(Var::Speed(Rotor::Hp)))
+        );
+        let (k, u) = largest_unbalance();
+        let unbalance = format!(
+            "largest unbalance `{}` = {} kg m (the paper's Table 2: 1.56e-4 kg m)",
+            Self::var_spec(Var::Unbalance(k)).name,
+            Value::Real(u)
+        );
+        let step = format!(
+            "`solver.step` = {} s",
+            Value::Real(self.var_real(Var::SolverStep))
+        );
+        match e {
+            SimError::Diverged { .. } | SimError::Penetration { .. } => {
+                format!(" (now {speeds}, {unbalance}, {step})")
+            }
+            SimError::NewtonDiverged { .. } => format!(
+                " (now `rub.stiffness` = {} N/m, {step})",
+                Value::Real(self.var_real(Var::RubStiffness))
+            ),
+            SimError::Config { name, .. } if name.ends_with("speed") => format!(
+                " (the ramp from fmi2SetRealInputDerivatives, {} and {} rad/s^2, leaves the \
+                 speed range: lower the rates or shorten the ramp)",
+                Value::Real(self.rates[0]),
+                Value::Real(self.rates[1])
+            ),
+            _ => String::new(),
         }
     }
 
