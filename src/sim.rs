@@ -185,7 +185,12 @@ impl fmt::Display for SimError {
                  shortest step the integrator takes: merge it into the next step"
             ),
             SimError::Singular { h } => {
-                write!(f, "the effective matrix is singular for step {h} s")
+                write!(
+                    f,
+                    "the effective matrix for the internal step {h:e} s cannot be factorised \
+                     (singular or not finite): check the bearing stiffness and damping, \
+                     `damping.alpha`, `damping.beta` and `solver.step`"
+                )
             }
             SimError::BadState(s) => write!(f, "invalid simulation state: {s}"),
         }

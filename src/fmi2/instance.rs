@@ -10,7 +10,7 @@ use super::ffi::{Fmi2CallbackLogger, Fmi2ComponentEnvironment, Fmi2Status};
 use super::state;
 use crate::model::geometry::{CasingModel, DEFAULT_GEOMETRY_JSON, Geometry, TorsionBc};
 use crate::model::{Dof, Structure};
-use crate::sim::{MAX_RUB_STIFFNESS, MAX_SPEED, SimConfig, SimError, Simulation};
+use crate::sim::{MAX_RUB_STIFFNESS, MAX_SPEED, MIN_STEP, SimConfig, SimError, Simulation};
 use crate::vars::GUID;
 use crate::vars::table::{
     self, Axis, BEARINGS, CASING_NODES, Causality, Comp, DISCS, HP_NODES, LOG_CATEGORIES, LP_NODES,
@@ -401,9 +401,9 @@ impl Instance {
             {
                 bad("must be >= 0")
             }
-            (Var::SolverStep, Value::Real(x)) if *x <= 0.0 || *x > 1e-2 => {
-                bad("must lie in (0, 0.01] s")
-            }
+            (Var::SolverStep, Value::Real(x)) if !(MIN_STEP..=1e-2).contains(x) => bad(&format!(
+                "must lie in [{MIN_STEP:e}, 0.01] s (default 1e-4 s)"
+            )),
             (Var::SolverHhtAlpha, Value::Real(x)) if !(-1.0 / 3.0..=0.0).contains(x) => {
                 bad("must lie in [-1/3, 0]")
             }
