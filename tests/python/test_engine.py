@@ -155,16 +155,17 @@ def test_rub_torque_slows_the_lp_spool_as_the_spool_equation_predicts(runs):
 
 def test_a_refused_step_ends_the_run_with_the_fmus_message(ssp):
     """With a clearance of 8 um at 3000 rev/min the rub turns into full annular rub with
-    friction-driven backward whirl (dry whip): its friction torque, hundreds of N m, stalls the
-    LP spool within a second, and the rotor refuses the reversed speed it is then given. The
-    master rolls back, keeps the accepted steps and reports the FMU's own message, which names
-    the variable and its range."""
+    friction-driven backward whirl (dry whip): its friction torque, hundreds of N m, brakes the
+    LP spool hard, until the penetration leaves the range of the penalty law and the rotor
+    refuses the step. The master rolls back, keeps the accepted steps and reports the FMU's own
+    message, which says what to change."""
     settle = [f"spools.throttle.start={(3000 / 4000) ** 2}", f"spools.throttle.end={(3000 / 4000) ** 2}",
               "rotor.rub.clearance=8e-6"]
     rows, stats = run_engine.simulate(ssp, 3.0, 1e-3, settle, quiet=True)
     msg = stats["refused"]
     assert msg is not None and "rotor: " in msg, stats
-    assert ("`lp.speed`" in msg and "[0, 10000] rad/s" in msg) or "diverged" in msg, msg
+    assert "rotor: fmi2DoStep" in msg and "`rub.stiffness`" in msg, msg
     assert 0 < stats["steps"] < 3000 and len(rows) == stats["steps"] + 1
     assert all(np.isfinite(v) for r in rows for v in r.values())
     assert min(r["rotor.lp.rub_torque"] for r in rows) < -100  # N m: the dry-whip drag
+    assert rows[-1]["spools.lp.speed"] < 0.8 * rows[0]["spools.lp.speed"]  # it brakes the spool
