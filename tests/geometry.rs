@@ -1,6 +1,6 @@
 //! Loading and validating geometry files: every error names the field and the value.
 
-use dual_rotor_casing::model::geometry::DEFAULT_GEOMETRY_JSON;
+use dual_rotor_casing::model::geometry::{DEFAULT_GEOMETRY_JSON, MAX_ELEMENTS, MAX_FILE_BYTES};
 use dual_rotor_casing::model::{Geometry, GeometryError};
 use serde_json::Value;
 
@@ -139,4 +139,70 @@ fn refinement_maps_nodes() {
         let zb = f.node_z(b.structure)[b.node - 1];
         assert!((za - zb).abs() < 1e-12);
     }
+}
+
+#[test]
+fn absurd_element_counts_are_rejected_before_any_allocation() {
+    // 10^15 elements would be 10^15 node coordinates in `node_z`; the count is refused first.
+    let m = message(edit(|v| {
+        v["lp"]["elements"][1]["count"] = 1_000_000_000_000_000_u64.into()
+    }));
+    assert!(
+        m.contains("lp.elements[1].count") && m.contains("1000000000000000") && m.contains("1000"),
+        "{m}"
+    );
+    // Counts that overflow usize when added up are caught too.
+    let m = message(edit(|v| {
+        v["lp"]["elements"][0]["count"] = (usize::MAX as u64).into();
+        v["lp"]["elements"][1]["count"] = (usize::MAX as u64).into();
+    }));
+    assert!(m.contains("count"), "{m}");
+    // The limit counts all structures together: 1000 elements are allowed, 1001 are not.
+    let g = Geometry::default_model();
+    let total: usize = [
+        &g.lp,
+        g.hp.as_ref().unwrap(),
+        &g.casing.as_ref().unwrap().beam,
+    ]
+    .iter()
+    .flat_map(|b| b.elements.iter().map(|e| e.count))
+    .sum();
+    let casing_last = g
+        .casing
+        .as_ref()
+        .unwrap()
+        .beam
+        .elements
+        .last()
+        .unwrap()
+        .count;
+    let room = MAX_ELEMENTS - total;
+    let at_limit = edit(|v| v["casing"]["elements"][0]["count"] = (casing_last + room).into());
+    // The casing gets longer, so its rub node may move; only the count check matters here.
+    if let Err(e) = &at_limit {
+        assert!(!e.to_string().contains("elements in all"), "{e}");
+    }
+    let m = message(edit(|v| {
+        v["casing"]["elements"][0]["count"] = (casing_last + room + 1).into()
+    }));
+    assert!(m.contains("casing.elements[0].count"), "{m}");
+}
+
+#[test]
+fn only_regular_files_of_bounded_size_are_read() {
+    let e = Geometry::from_file(std::path::Path::new("/dev/zero")).unwrap_err();
+    assert!(e.to_string().contains("not a regular file"), "{e}");
+    let e = Geometry::from_file(std::path::Path::new("/tmp")).unwrap_err();
+    assert!(e.to_string().contains("not a regular file"), "{e}");
+    let dir = std::env::temp_dir().join(format!("drc-geometry-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let big = dir.join("big.json");
+    let f = std::fs::File::create(&big).unwrap();
+    f.set_len(MAX_FILE_BYTES + 1).unwrap();
+    let e = Geometry::from_file(&big).unwrap_err();
+    assert!(e.to_string().contains("larger than"), "{e}");
+    let ok = dir.join("ok.json");
+    std::fs::write(&ok, DEFAULT_GEOMETRY_JSON).unwrap();
+    assert_eq!(Geometry::from_file(&ok).unwrap(), Geometry::default_model());
+    std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -10,6 +10,7 @@
 
 use std::collections::BTreeMap;
 use std::fmt;
+use std::io::Read;
 use std::path::Path;
 
 use serde::{Deserialize, Serialize};
@@ -322,6 +323,16 @@ fn finite(field: &str, v: f64) -> Result<(), GeometryError> {
     }
 }
 
+/// Most beam elements a geometry may have, all structures together. The assembled matrices are
+/// dense, n x n for n DOFs (five per rotor node, four per casing node): 1000 elements are about
+/// 5000 DOFs and 200 MB per matrix, far beyond the models this crate is for (the default has
+/// 34). A larger count is a typing error or a hostile file that would exhaust memory in the
+/// build, so it is rejected.
+pub const MAX_ELEMENTS: usize = 1000;
+
+/// Largest geometry file read (bytes); the default is about 6 kB.
+pub const MAX_FILE_BYTES: u64 = 16 << 20;
+
 /// The default geometry shipped with the crate (`data/default-geometry.json`).
 pub const DEFAULT_GEOMETRY_JSON: &str = include_str!("../../data/default-geometry.json");
 
@@ -335,12 +346,26 @@ impl Geometry {
         Ok(g)
     }
 
-    /// Read, parse and validate a geometry file.
+    /// Read, parse and validate a geometry file. Only a regular file of at most
+    /// [`MAX_FILE_BYTES`] is read: a device (`/dev/zero`) or a pipe would never end.
     pub fn from_file(path: &Path) -> Result<Self, GeometryError> {
-        let text = std::fs::read_to_string(path).map_err(|e| GeometryError::Io {
+        let io = |reason: String| GeometryError::Io {
             path: path.display().to_string(),
-            reason: e.to_string(),
-        })?;
+            reason,
+        };
+        // Look before opening: opening a named pipe blocks until someone writes to it.
+        let meta = std::fs::metadata(path).map_err(|e| io(e.to_string()))?;
+        if !meta.is_file() {
+            return Err(io("not a regular file".into()));
+        }
+        let file = std::fs::File::open(path).map_err(|e| io(e.to_string()))?;
+        let mut text = String::new();
+        file.take(MAX_FILE_BYTES + 1)
+            .read_to_string(&mut text)
+            .map_err(|e| io(e.to_string()))?;
+        if text.len() as u64 > MAX_FILE_BYTES {
+            return Err(io(format!("larger than {MAX_FILE_BYTES} bytes")));
+        }
         Self::from_json(&text)
     }
 
@@ -405,6 +430,7 @@ impl Geometry {
                 (None, None) => return Err(invalid(f("G_Pa"), "missing", "give nu or G_Pa")),
             }
         }
+        let mut elements: usize = 0;
         for s in Structure::ALL {
             let Some(b) = self.beam(s) else { continue };
             let p = s.name();
@@ -428,6 +454,18 @@ impl Geometry {
                 if e.count == 0 {
                     return Err(invalid(f("count"), 0, "must be at least 1"));
                 }
+                elements = elements
+                    .checked_add(e.count)
+                    .filter(|&n| n <= MAX_ELEMENTS)
+                    .ok_or_else(|| {
+                        invalid(
+                            f("count"),
+                            e.count,
+                            format!(
+                                "the geometry would have more than {MAX_ELEMENTS} elements in all"
+                            ),
+                        )
+                    })?;
                 positive(&f("length_m"), e.length_m)?;
                 positive(&f("outer_diameter_m"), e.outer_diameter_m)?;
                 non_negative(&f("inner_diameter_m"), e.inner_diameter_m)?;
