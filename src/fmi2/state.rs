@@ -28,7 +28,10 @@ pub struct Saved {
     pub sim: Option<Vec<f64>>,
 }
 
-fn fnv1a(bytes: &[u8]) -> u64 {
+/// The trailing checksum: FNV-1a, 64 bit, of the bytes before it. Public so that tools that
+/// build test inputs (the fuzz targets) can make corrupt contents pass the framing check and
+/// reach the decoder's deeper checks.
+pub fn checksum(bytes: &[u8]) -> u64 {
     let mut h: u64 = 0xcbf2_9ce4_8422_2325;
     for b in bytes {
         h ^= u64::from(*b);
@@ -88,7 +91,7 @@ pub fn encode(s: &Saved) -> Vec<u8> {
         }
         None => out.push(0),
     }
-    let sum = fnv1a(&out);
+    let sum = checksum(&out);
     out.extend_from_slice(&sum.to_le_bytes());
     out
 }
@@ -153,7 +156,7 @@ pub fn decode(bytes: &[u8]) -> Result<Saved, String> {
             "format version {version}, this FMU reads version {VERSION}"
         ));
     }
-    if fnv1a(body) != u64::from_le_bytes(sum.try_into().unwrap()) {
+    if checksum(body) != u64::from_le_bytes(sum.try_into().unwrap()) {
         return Err("checksum mismatch: the bytes are corrupt".into());
     }
     let guid = r.string()?;
