@@ -48,6 +48,7 @@ static int (*SetReal)(Component, const Vr *, size_t, const double *);
 static int (*GetBoolean)(Component, const Vr *, size_t, Boolean *);
 static int (*SetBoolean)(Component, const Vr *, size_t, const Boolean *);
 static int (*GetString)(Component, const Vr *, size_t, const char **);
+static int (*SetString)(Component, const Vr *, size_t, const char *const *);
 static int (*GetFMUstate)(Component, FmuState *);
 static int (*SetFMUstate)(Component, FmuState);
 static int (*FreeFMUstate)(Component, FmuState *);
@@ -192,6 +193,7 @@ int main(int argc, char **argv) {
     *(void **)&GetBoolean = symbol(lib, "fmi2GetBoolean");
     *(void **)&SetBoolean = symbol(lib, "fmi2SetBoolean");
     *(void **)&GetString = symbol(lib, "fmi2GetString");
+    *(void **)&SetString = symbol(lib, "fmi2SetString");
     *(void **)&GetFMUstate = symbol(lib, "fmi2GetFMUstate");
     *(void **)&SetFMUstate = symbol(lib, "fmi2SetFMUstate");
     *(void **)&FreeFMUstate = symbol(lib, "fmi2FreeFMUstate");
@@ -219,15 +221,26 @@ int main(int argc, char **argv) {
         other = Instantiate("remote", COSIMULATION, guid, "http://host/resources", &cb, 0, 1);
         CHECK(other != NULL);
         FreeInstance(other);
-        /* A resource folder that does not exist: the geometry cannot load, initialisation
-         * fails with an error. */
+        /* A resource folder without the geometry file: the bundled default geometry serves,
+         * with a warning. */
         other = Instantiate("missing", COSIMULATION, guid, "file:///nonexistent/resources/", &cb,
                             0, 0);
         CHECK(other != NULL);
         EXPECT(SetupExperiment(other, 0, 0.0, 0.0, 0, 0.0), OK);
         EXPECT(EnterInitializationMode(other), OK);
+        EXPECT(ExitInitializationMode(other), OK);
+        FreeInstance(other);
+        /* A geometry file named by absolute path that does not exist: initialisation fails
+         * with an error. */
+        other = Instantiate("nofile", COSIMULATION, guid, NULL, &cb, 0, 0);
+        CHECK(other != NULL);
+        EXPECT(SetupExperiment(other, 0, 0.0, 0.0, 0, 0.0), OK);
+        EXPECT(EnterInitializationMode(other), OK);
+        name = "/nonexistent/geometry.json";
+        EXPECT(SetString(other, &geometry, 1, &name), OK);
         EXPECT(ExitInitializationMode(other), ERROR);
         FreeInstance(other);
+        name = NULL;
 
         c = Instantiate("cycle", COSIMULATION, guid, NULL, &cb, 0, cycle % 2);
         CHECK(c != NULL);
