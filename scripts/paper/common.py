@@ -65,11 +65,21 @@ def speeds(rpm, eta):
     return w, eta * w
 
 
+class FMUFailure(RuntimeError):
+    """The FMU refused a step or reported an error. str() is the FMU's own first message of the
+    highest status it logged; `status` is that FMI status (2 discard, 3 error, 4 fatal)."""
+
+    def __init__(self, status, message):
+        super().__init__(message)
+        self.status = status
+
+
 def simulate(rpm, eta, stop=3.0, start_values=None, outputs=OUTPUTS, fmu=FMU, dt=DT):
     """Simulate one case; returns fmpy's structured result array (field 'time' + outputs).
 
     If the FMU refuses a step (fmi2Discard: the response diverged) or reports an error, the
-    exception raised carries the FMU's own message, not only fmpy's status code."""
+    exception raised is an FMUFailure carrying the FMU's own message and status, not only
+    fmpy's status code."""
     from fmpy import simulate_fmu
     w_lp, w_hp = speeds(rpm, eta)
     sv = {"lp.speed": w_lp, "hp.speed": w_hp}
@@ -79,15 +89,16 @@ def simulate(rpm, eta, stop=3.0, start_values=None, outputs=OUTPUTS, fmu=FMU, dt
 
     def logger(_env, _name, status, _category, message):
         if status >= 2:  # fmi2Discard, fmi2Error, fmi2Fatal
-            problems.append(message.decode(errors="replace") if isinstance(message, bytes)
-                            else str(message))
+            problems.append((status, message.decode(errors="replace")
+                             if isinstance(message, bytes) else str(message)))
 
     try:
         return simulate_fmu(fmu, stop_time=stop, output_interval=dt, start_values=sv,
                             output=list(outputs), debug_logging=True, logger=logger)
     except Exception as e:
         if problems:
-            raise RuntimeError(problems[0]) from e
+            worst = max(s for s, _ in problems)
+            raise FMUFailure(worst, next(m for s, m in problems if s == worst)) from e
         raise
 
 
