@@ -66,8 +66,8 @@ def speeds(rpm, eta):
 
 
 class FMUFailure(RuntimeError):
-    """The FMU refused a step or reported an error. str() is the FMU's own first message of the
-    highest status it logged; `status` is that FMI status (2 discard, 3 error, 4 fatal)."""
+    """The FMU refused a step or reported an error. str() is the first message the FMU logged
+    with status >= 2; `status` is that message's FMI status (2 discard, 3 error, 4 fatal)."""
 
     def __init__(self, status, message):
         super().__init__(message)
@@ -96,9 +96,8 @@ def simulate(rpm, eta, stop=3.0, start_values=None, outputs=OUTPUTS, fmu=FMU, dt
         return simulate_fmu(fmu, stop_time=stop, output_interval=dt, start_values=sv,
                             output=list(outputs), debug_logging=True, logger=logger)
     except Exception as e:
-        if problems:
-            worst = max(s for s, _ in problems)
-            raise FMUFailure(worst, next(m for s, m in problems if s == worst)) from e
+        if problems:  # the first is the cause: fmpy steps on after a discard, which errors
+            raise FMUFailure(*problems[0]) from e
         raise
 
 
