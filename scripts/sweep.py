@@ -50,7 +50,7 @@ SUMMARY = (["disc1_peak_m", "disc1_rms_m", "casing_peak_m", "normal_force_peak_n
             "normal_force_rms_n", "friction_force_peak_n", "contact_fraction"]
            + [f"peak{i}_{u}" for i in range(1, N_PEAKS + 1) for u in ("hz", "m")]
            + ["f1_hz", "f2_hz"] + [f"amp_{k}_m" for k in LINES])
-COLUMNS = KEY + ["status"] + SUMMARY + ["message", "wall_s", "worker", "finished_utc"]
+COLUMNS = KEY + ["status"] + SUMMARY + ["message", "wall_s", "cpu_s", "worker", "finished_utc"]
 FAILED = ("discard", "error", "exception")
 FMI_STATUS = {2: "discard", 3: "error", 4: "error"}  # fmi2Fatal reads as error
 
@@ -142,7 +142,7 @@ def start_values(case):
 
 def run_case(case, fmu):
     """Simulate and summarise one case; never raises: a failure is a row with its status."""
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.thread_time()
     row = dict(case)
     try:
         r = common.simulate(case["lp_rpm"], case["eta"], case["stop_s"], start_values(case),
@@ -155,6 +155,7 @@ def run_case(case, fmu):
         row["status"], row["message"] = "exception", f"{type(e).__name__}: {e}"
     row["message"] = " ".join(row["message"].split())
     row["wall_s"] = time.perf_counter() - t0
+    row["cpu_s"] = time.thread_time() - c0  # below wall_s when other processes take the cores
     row["worker"] = f"{socket.gethostname()}:{os.getpid()}"
     row["finished_utc"] = datetime.now(timezone.utc).isoformat(timespec="milliseconds")
     return row

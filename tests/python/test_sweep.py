@@ -78,7 +78,7 @@ def test_one_row_per_case_with_finite_summaries(swept):
         assert v["peak1_m"] >= v["peak2_m"] > 0
         assert not v["peak3_m"] >= v["peak2_m"]  # smaller, or absent (nan)
         assert max(v["amp_f2-f1_m"], v["amp_2f1-f2_m"], v["amp_f1+f2_m"]) < v["peak2_m"]
-        assert float(r["wall_s"]) > 0 and r["worker"] and r["finished_utc"]
+        assert 0 < float(r["cpu_s"]) <= float(r["wall_s"]) and r["worker"] and r["finished_utc"]
     # The Table 2 case rubs, with friction mu = 0.3 fully sliding at the force peak; at 2500
     # rev/min disc 1 stays clear of the casing (linear whirl below the clearance).
     v = {c: float(by[TABLE2][c]) for c in sweep.SUMMARY}
@@ -172,4 +172,4 @@ def test_a_row_cut_short_is_dropped_and_rerun(tmp_path):
         fh.write("3000.0,-1.7,0.0002,1.0,0.5,o")  # an interrupted write: no newline
     todo, ok, failed = sweep.plan(case, path, retry_failed=False)
     assert todo == [case[1]] and ok == [] and failed == [case[0]]
-    assert open(path).read().endswith("x,,,\n")
+    assert open(path).read().endswith("x,,,,\n")
