@@ -382,15 +382,17 @@ def main(argv=None):
     t0 = time.time()
     signal.signal(signal.SIGTERM, interrupted)  # kill PID: as Ctrl-C, the cluster shuts down
     client = make_client(a.workers, a.scheduler)
-    table = Table(out)
+    table = None
     try:
         check_workers(client, a.fmu)
+        table = Table(out)
         rows = execute(client, todo, table, a.fmu)
     except KeyboardInterrupt:
         sys.stderr.write(f"\nsweep: interrupted; finished cases are in {out}, run again to go on\n")
         return 130
     finally:
-        table.close()
+        if table is not None:
+            table.close()
         close_client(client)
     n_ok = sum(r["status"] == "ok" for r in rows)
     sys.stderr.write(f"sweep: ran {len(rows)} cases ({n_ok} ok, {len(rows) - n_ok} failed) in "
