@@ -1,6 +1,6 @@
 """Throughput of scripts/sweep with 1 and then 2 local workers on the same fixed cases.
 
-Run it as scripts/sweep-bench [--cases N] [--stop S] [--discard S]. The cases: LP speeds from
+Run it as scripts/sweep-bench [--cases N] [--stop S] [--discard S] [--repeat R]. The cases: LP speeds from
 2000 rev/min in 150 rev/min steps (12 by default), eta = -1.7, the default clearance 1e-4 m,
 2 s simulated with 1 s discarded, the sweep's defaults. For each worker count a fresh
 LocalCluster is started and warmed up (every worker runs one 0.05 s case, so imports and the
@@ -55,23 +55,28 @@ def main():
     ap.add_argument("--stop", type=float, default=2.0)
     ap.add_argument("--discard", type=float, default=1.0)
     ap.add_argument("--fmu", default=sweep.common.FMU)
+    ap.add_argument("--repeat", type=int, default=1,
+                    help="run the pair (1 worker, 2 workers) this many times, one after another")
     a = ap.parse_args()
     cases = sweep.grid([2000.0 + 150.0 * i for i in range(a.cases)], [-1.7], [1e-4], a.stop,
                        a.discard)
     print(f"{len(cases)} cases, {a.stop:g} s simulated each; {os.cpu_count()} cores; "
           f"load average before: {' '.join(f'{x:.2f}' for x in os.getloadavg())}")
-    with tempfile.TemporaryDirectory() as scratch:
-        res = {n: run(cases, n, a.fmu, scratch) for n in (1, 2)}
-    same = all(sweep.fmt(res[1]["rows"][k][c]) == sweep.fmt(res[2]["rows"][k][c])
-               for k in res[1]["rows"] for c in sweep.SUMMARY)
-    print("| workers | wall (s) | cases/s | one case: wall (s) | one case: CPU (s) "
+    print("| run | workers | wall (s) | cases/s | one case: wall (s) | one case: CPU (s) "
           "| cores used | load average (1 min) before |")
-    print("|---:|---:|---:|---:|---:|---:|---:|")
-    for n, r in res.items():
-        print(f"| {n} | {r['wall']:.2f} | {r['rate']:.3f} | {r['case_s']:.3f} | {r['cpu_s']:.3f} "
-              f"| {r['cores']:.2f} | {r['load']:.2f} |")
-    print(f"throughput ratio 2/1 workers: {res[2]['rate'] / res[1]['rate']:.2f}; "
-          f"summaries identical in both runs: {same}")
+    print("|---:|---:|---:|---:|---:|---:|---:|---:|")
+    ratios, same = [], True
+    with tempfile.TemporaryDirectory() as scratch:
+        for i in range(1, a.repeat + 1):
+            res = {n: run(cases, n, a.fmu, scratch) for n in (1, 2)}
+            same &= all(sweep.fmt(res[1]["rows"][k][c]) == sweep.fmt(res[2]["rows"][k][c])
+                        for k in res[1]["rows"] for c in sweep.SUMMARY)
+            for n, r in res.items():
+                print(f"| {i} | {n} | {r['wall']:.2f} | {r['rate']:.3f} | {r['case_s']:.3f} "
+                      f"| {r['cpu_s']:.3f} | {r['cores']:.2f} | {r['load']:.2f} |", flush=True)
+            ratios.append(res[2]["rate"] / res[1]["rate"])
+    print(f"throughput ratio 2/1 workers: {', '.join(f'{x:.2f}' for x in ratios)}; "
+          f"summaries identical with 1 and 2 workers: {same}")
     print(f"load average after: {' '.join(f'{x:.2f}' for x in os.getloadavg())}")
     return 0 if same else 1
 
