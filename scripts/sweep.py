@@ -17,7 +17,7 @@ The table is written row by row as results arrive (flushed after each), so an in
 loses only the cases still running. A case is identified by (lp_rpm, eta, clearance_m, stop_s,
 discard_s); running again into the same table skips every case already in it, ok or failed
 (--retry-failed redoes the failed ones). Failed cases are rows too: status `discard` (the FMU
-refused a step, fmi2Discard: the response diverged), `error` (the FMU reported an error, for
+refused a step, fmi2Discard: the response ran away), `error` (the FMU reported an error, for
 example for an invalid parameter value) or `exception` (anything else, for instance a worker
 that died), with the FMU's own message (from a logger callback with debug_logging, messages of
 status >= 2) or the exception's text in `message`.

@@ -143,16 +143,18 @@ impl fmt::Display for SimError {
                 residual,
             } => write!(
                 f,
-                "the rub contact iteration did not converge at t = {t} s ({iterations} iterations, \
-                 residual {residual:.3e} m): reduce `solver.step` or `rub.stiffness`"
+                "the rub contact iteration did not converge at t = {} s ({iterations} iterations, \
+                 residual {residual:.3e} m): reduce `solver.step` or `rub.stiffness`",
+                time(*t)
             ),
             SimError::Diverged {
                 t,
                 max_displacement,
             } => write!(
                 f,
-                "the response diverged at t = {t} s (displacement {max_displacement:.3e} m): check \
-                 the speeds, unbalances and rub stiffness, or reduce `solver.step`"
+                "the response diverged at t = {} s (displacement {max_displacement:.3e} m): check \
+                 the speeds, unbalances and rub stiffness, or reduce `solver.step`",
+                time(*t)
             ),
             SimError::Penetration {
                 t,
@@ -161,11 +163,12 @@ impl fmt::Display for SimError {
                 stiffness,
             } => write!(
                 f,
-                "the rub penetration reached {penetration:.3e} m at t = {t} s, more than \
+                "the rub penetration reached {penetration:.3e} m at t = {} s, more than \
                  {PENETRATION_LIMIT_FACTOR} times the clearance {clearance:.3e} m (and more than \
                  {PENETRATION_LIMIT_FLOOR} m): the penalty rub law is far outside its range; \
                  lower the unbalances or the speeds, or raise `rub.stiffness` (now \
-                 {stiffness:.3e} N/m)"
+                 {stiffness:.3e} N/m)",
+                time(*t)
             ),
             SimError::NonFiniteStart => write!(
                 f,
@@ -1175,6 +1178,17 @@ fn check_speed(name: &str, v: f64) -> Result<(), SimError> {
 }
 
 /// Largest spool speed accepted (rad/s): about 95 000 rev/min.
+/// A time or step size for a message: rounded to 10 significant digits, so that the binary
+/// rounding of sums of steps (0.6384000000000004, 9.999999999998899e-5) does not show.
+pub fn time(x: f64) -> String {
+    let rounded: f64 = format!("{x:.9e}").parse().unwrap_or(x);
+    if rounded == 0.0 || (1e-4..1e7).contains(&rounded.abs()) {
+        format!("{rounded}")
+    } else {
+        format!("{rounded:e}")
+    }
+}
+
 pub const MAX_SPEED: f64 = 1e4;
 
 /// Largest rub contact stiffness accepted (N/m). Contact stiffnesses of rubbing discs and

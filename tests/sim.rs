@@ -76,3 +76,14 @@ fn a_speed_set_at_a_communication_point_holds_over_the_step() {
     assert!((s.state.phi[0] - phi[0] - 2.0 * w * 1e-3).abs() < 1e-12);
     assert!((s.state.phi[1] - phi[1] + 3.4 * w * 1e-3).abs() < 1e-12);
 }
+
+#[test]
+fn message_times_hide_binary_rounding() {
+    use dual_rotor_casing::sim::time;
+    assert_eq!(time(0.6384000000000004), "0.6384");
+    assert_eq!(time(9.999999999998899e-5), "0.0001");
+    assert_eq!(time(3599.9999), "3599.9999");
+    assert_eq!(time(0.0), "0");
+    assert_eq!(time(1e-12), "1e-12");
+    assert_eq!(time(2.5e9), "2.5e9");
+}

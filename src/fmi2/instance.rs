@@ -10,7 +10,7 @@ use super::ffi::{Fmi2CallbackLogger, Fmi2ComponentEnvironment, Fmi2Status};
 use super::state;
 use crate::model::geometry::{CasingModel, DEFAULT_GEOMETRY_JSON, Geometry, TorsionBc};
 use crate::model::{Dof, Structure};
-use crate::sim::{MAX_RUB_STIFFNESS, MAX_SPEED, MIN_STEP, SimConfig, SimError, Simulation};
+use crate::sim::{self, MAX_RUB_STIFFNESS, MAX_SPEED, MIN_STEP, SimConfig, SimError, Simulation};
 use crate::vars::GUID;
 use crate::vars::table::{
     self, Axis, BEARINGS, CASING_NODES, Causality, Comp, DISCS, HP_NODES, LOG_CATEGORIES, LP_NODES,
@@ -849,7 +849,7 @@ impl Instance {
                     self.logger.log(
                         Fmi2Status::Ok,
                         "logEvents",
-                        &format!("{what} by t = {} s", self.time),
+                        &format!("{what} by t = {} s", sim::time(self.time)),
                     );
                 }
                 Ok(())
@@ -861,10 +861,12 @@ impl Instance {
                 Err((
                     Fmi2Status::Discard,
                     format!(
-                        "step from t = {from} s by {h} s refused at t = {} s (the state stays \
+                        "step from t = {} s by {} s refused at t = {} s (the state stays \
                          there: fmi2GetRealStatus(fmi2LastSuccessfulTime)): {e}{}; restore an FMU \
                          state saved before to go on",
-                        self.last_successful_time,
+                        sim::time(from),
+                        sim::time(h),
+                        sim::time(self.last_successful_time),
                         self.hint(&e)
                     ),
                 ))

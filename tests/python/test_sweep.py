@@ -1,7 +1,7 @@
 """scripts/sweep: a tiny parameter study on a LocalCluster of 2 workers through the packed FMU.
 
 One grid of three cases at LP 3000 rev/min, eta = -1.7 (the Table 2 case) with the clearances
-1e-4 m (Table 2: rubs, bounded), 8e-6 m (diverges at 1.08 s: fmi2Discard) and -1e-5 m (the FMU
+1e-4 m (Table 2: rubs, bounded), 8e-6 m (runs away within a second: fmi2Discard) and -1e-5 m (the FMU
 rejects it: fmi2Error), 1.25 s each with 0.25 s discarded, plus a second grid of one 0.5 s case
 at 2500 rev/min run into the same table.
 """
@@ -96,7 +96,7 @@ def test_failed_cases_are_rows_with_the_fmus_message(swept):
     assert bad["status"] == "error", bad
     # The messages are the FMU's own log text (fmpy's exception alone says only "status 2/3").
     assert "clearance" in bad["message"] and "-1e-5" in bad["message"].replace("-1e-05", "-1e-5")
-    assert "diverged at t = 1.08" in div["message"], div["message"]
+    assert "penetration reached" in div["message"] and "`rub.stiffness`" in div["message"], div["message"]
     for r in (div, bad):
         assert all(r[c] == "" for c in sweep.SUMMARY), r
         assert r["finished_utc"]
