@@ -38,6 +38,10 @@ fn percent_decode(s: &str) -> Option<String> {
     while i < bytes.len() {
         if bytes[i] == b'%' {
             let hex = bytes.get(i + 1..i + 3)?;
+            // Two hex digits exactly (from_str_radix alone would take a sign, as in "%+1").
+            if !hex.iter().all(u8::is_ascii_hexdigit) {
+                return None;
+            }
             let v = u8::from_str_radix(std::str::from_utf8(hex).ok()?, 16).ok()?;
             out.push(v);
             i += 3;
@@ -74,6 +78,8 @@ mod tests {
             "file:relative/path",
             "file:///a%2",
             "file:///a%zz",
+            "file:///a%+1",
+            "file:///a%-f",
             "",
         ] {
             assert!(resource_dir(uri).is_err(), "{uri}");
