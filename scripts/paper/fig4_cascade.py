@@ -129,7 +129,8 @@ def main():
     ax.set_ylabel("LP speed (rev/min)")
     ax.set_title(f"cascade of disc 1 ux, eta = {a.eta}, "
                  f"{'rub off' if a.no_rub else 'rub on, ' + common.clearance_text(a)} "
-                 f"(contact at {len(rub)} of {len(rpms)} speeds)", fontsize=10)
+                 f"(contact at {len(rub)} of {len(rpms)} speeds"
+                 + (f", step refused at {len(failed)})" if failed else ")"), fontsize=10)
     n_ok = [n for n, r in zip(rpms, res) if "error" not in r]
     for name in ("f1", "f2", "f2-f1", "2f1-f2", "f1+f2", "2f1"):
         amp = [r["orders"][name] * common.UM for r in res if "error" not in r]
