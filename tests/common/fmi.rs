@@ -88,6 +88,17 @@ pub fn vr(name: &str) -> u32 {
         .vr
 }
 
+/// The names of every Real output, in table order.
+pub fn output_names() -> Vec<String> {
+    use dual_rotor_casing::vars::{Causality, Type};
+    interface()
+        .0
+        .iter()
+        .filter(|s| s.causality == Causality::Output && s.ty == Type::Real)
+        .map(|s| s.name.clone())
+        .collect()
+}
+
 /// The arguments of fmi2Instantiate, valid ones by default.
 pub struct Args<'a> {
     pub name: Option<&'a str>,
@@ -215,6 +226,17 @@ impl Fmu {
             "get {name}"
         );
         v
+    }
+
+    /// fmi2GetBoolean of one variable; the call must succeed.
+    pub fn get_bool(&self, name: &str) -> bool {
+        let mut v = -1;
+        assert_eq!(
+            unsafe { fmi2GetBoolean(self.c, &vr(name), 1, &mut v) },
+            Fmi2Status::Ok,
+            "get {name}"
+        );
+        v != 0
     }
 
     /// fmi2GetReal of value references `vrs`; the call must succeed.

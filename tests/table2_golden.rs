@@ -1,0 +1,87 @@
+//! The Table 2 case's outputs pinned bit for bit: every Real output of the FMU, by name, at
+//! 0.05 s intervals over 0.4 s (contact included), through the C API. The expected bits were
+//! recorded before the code was restructured into its current layers (`tests/data/
+//! table2-golden.csv`, written with `GOLDEN_RECORD=1 cargo test --release --test
+//! table2_golden`); a restructuring that changes no physics must reproduce them exactly.
+
+mod common;
+
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+
+use common::fmi::{Fmu, W3000};
+use dual_rotor_casing::fmi2::ffi::Fmi2Status;
+
+const FILE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/table2-golden.csv");
+
+/// (time, name) -> f64 bits of every Real output, and how many of those instants are in contact.
+fn run() -> (BTreeMap<(String, String), u64>, usize) {
+    let names: Vec<String> = common::fmi::output_names();
+    let fmu = Fmu::new("golden");
+    assert_eq!(fmu.set("lp.speed", W3000), Fmi2Status::Ok);
+    assert_eq!(fmu.set("hp.speed", -1.7 * W3000), Fmi2Status::Ok);
+    fmu.init(0.0, None);
+    let mut out = BTreeMap::new();
+    let mut contacts = 0;
+    let h = 1e-3;
+    for k in 1..=600 {
+        let t = (k - 1) as f64 * h;
+        assert_eq!(fmu.step(t, h), Fmi2Status::Ok, "step at {t}");
+        if k % 20 == 0 {
+            contacts += usize::from(fmu.get_bool("rub.contact"));
+            for n in &names {
+                out.insert(
+                    (format!("{:.3}", k as f64 * h), n.clone()),
+                    fmu.get(n).to_bits(),
+                );
+            }
+        }
+    }
+    (out, contacts)
+}
+
+#[test]
+fn table2_outputs_are_bit_identical_to_the_recording() {
+    let (got, contacts) = run();
+    assert!(
+        contacts >= 2,
+        "the pinned instants must include contact: {contacts}"
+    );
+    if std::env::var_os("GOLDEN_RECORD").is_some() {
+        let mut s = String::from("time,name,bits,value\n");
+        for ((t, n), b) in &got {
+            writeln!(s, "{t},{n},{b:016x},{:e}", f64::from_bits(*b)).unwrap();
+        }
+        std::fs::write(FILE, s).unwrap();
+        return;
+    }
+    let text = std::fs::read_to_string(FILE).expect("tests/data/table2-golden.csv");
+    let mut want = BTreeMap::new();
+    for line in text.lines().skip(1) {
+        let f: Vec<&str> = line.split(',').collect();
+        want.insert(
+            (f[0].to_string(), f[1].to_string()),
+            u64::from_str_radix(f[2], 16).unwrap(),
+        );
+    }
+    assert_eq!(want.len(), got.len(), "number of recorded values");
+    let mut bad = Vec::new();
+    for (key, w) in &want {
+        match got.get(key) {
+            Some(g) if g == w => {}
+            Some(g) => bad.push(format!(
+                "{key:?}: {:e} != {:e}",
+                f64::from_bits(*g),
+                f64::from_bits(*w)
+            )),
+            None => bad.push(format!("{key:?}: missing")),
+        }
+    }
+    assert!(
+        bad.is_empty(),
+        "{} of {} values differ, first: {:?}",
+        bad.len(),
+        want.len(),
+        &bad[..bad.len().min(5)]
+    );
+}
