@@ -6,6 +6,8 @@
 //! ux, uy, rz and the casing node's ux, uy); with the linear part condensed on them, a sub-step is
 //! two dense products plus a 5 x 5 Newton iteration with the law's exact tangent.
 
+pub mod limits;
+
 use std::fmt;
 
 use faer::linalg::matmul::matmul;
@@ -17,6 +19,8 @@ use crate::contact::{Mat5, RubLaw, RubState, Vec5};
 use crate::model::{
     CasingModel, Dof, Geometry, Model, ModelError, ModelOptions, Structure, TorsionBc,
 };
+pub use limits::{MAX_RUB_STIFFNESS, MAX_SPEED, MIN_STEP};
+
 use crate::solver::{Factorization, Hht, LinearSystem, Workspace, linear_predictor};
 
 /// Everything that is fixed once the simulation is built.
@@ -74,9 +78,6 @@ pub const PENETRATION_LIMIT_FACTOR: f64 = 10.0;
 pub const PENETRATION_LIMIT_FLOOR: f64 = 1e-3;
 /// Most internal steps one communication step may take (about 15 minutes of computing).
 pub const MAX_SUBSTEPS: f64 = 1e8;
-/// Shortest communication step (s): below it `1 / (beta h^2)` loses all precision and soon
-/// overflows.
-pub const MIN_STEP: f64 = 1e-12;
 /// Magnitude beyond which a number in a restored state is refused as implausible.
 const STATE_LIMIT: f64 = 1e100;
 
@@ -1177,7 +1178,6 @@ fn check_speed(name: &str, v: f64) -> Result<(), SimError> {
     }
 }
 
-/// Largest spool speed accepted (rad/s): about 95 000 rev/min.
 /// A time or step size for a message: rounded to 10 significant digits, so that the binary
 /// rounding of sums of steps (0.6384000000000004, 9.999999999998899e-5) does not show.
 pub fn time(x: f64) -> String {
@@ -1188,10 +1188,3 @@ pub fn time(x: f64) -> String {
         format!("{rounded:e}")
     }
 }
-
-pub const MAX_SPEED: f64 = 1e4;
-
-/// Largest rub contact stiffness accepted (N/m). Contact stiffnesses of rubbing discs and
-/// casings lie around 1e6 to 1e9 N/m (the paper's Table 2: 8e6 N/m); beyond 1e10 N/m the
-/// contact oscillates far faster than any internal step resolves.
-pub const MAX_RUB_STIFFNESS: f64 = 1e10;

@@ -4,17 +4,16 @@
 use std::collections::HashSet;
 use std::ffi::CString;
 use std::path::{Path, PathBuf};
-use std::sync::OnceLock;
 
 use super::ffi::{Fmi2CallbackLogger, Fmi2ComponentEnvironment, Fmi2Status};
 use super::state;
-use crate::model::geometry::{CasingModel, DEFAULT_GEOMETRY_JSON, Geometry, TorsionBc};
+use crate::model::geometry::{CasingModel, Geometry, TorsionBc};
 use crate::model::{Dof, Structure};
 use crate::sim::{self, MAX_RUB_STIFFNESS, MAX_SPEED, MIN_STEP, SimConfig, SimError, Simulation};
 use crate::vars::GUID;
 use crate::vars::table::{
-    self, Axis, BEARINGS, CASING_NODES, Causality, Comp, DISCS, HP_NODES, LOG_CATEGORIES, LP_NODES,
-    Part, Rotor, Start, Type, Var, VarSpec, Variability,
+    Axis, BEARINGS, CASING_NODES, Causality, Comp, DISCS, HP_NODES, LOG_CATEGORIES, LP_NODES, Part,
+    Rotor, Start, Type, Var, VarSpec, Variability,
 };
 
 /// FMI 2.0 Co-Simulation states (section 4.2.4).
@@ -120,14 +119,9 @@ pub fn allowed(api: Api) -> &'static [Fsm] {
     }
 }
 
-/// The variable table and the default geometry: immutable, built once per process.
-pub fn interface() -> &'static (Vec<VarSpec>, Geometry) {
-    static TABLE: OnceLock<(Vec<VarSpec>, Geometry)> = OnceLock::new();
-    TABLE.get_or_init(|| {
-        let g = Geometry::from_json(DEFAULT_GEOMETRY_JSON)
-            .expect("the bundled default geometry is valid");
-        (table::table(&g), g)
-    })
+/// The variable table and the default geometry (see [`crate::vars::variables`]).
+pub fn interface() -> (&'static [VarSpec], &'static Geometry) {
+    (crate::vars::variables(), crate::vars::default_geometry())
 }
 
 /// A variable's value.

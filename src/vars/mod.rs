@@ -1,12 +1,41 @@
 //! The FMU's variable table (see [`table`]) and the interface constants built from it.
 
 pub use crate::model::geometry;
+pub use crate::sim::limits;
 
 pub mod table;
 
+use std::sync::OnceLock;
+
+use geometry::{DEFAULT_GEOMETRY_JSON, Geometry};
 pub use table::{Causality, Type, Var, VarSpec, Variability};
 
 /// The rendered `modelDescription.xml` (written by `build.rs` from [`table::table`]).
 pub const MODEL_DESCRIPTION: &str = include_str!(concat!(env!("OUT_DIR"), "/modelDescription.xml"));
 
 include!(concat!(env!("OUT_DIR"), "/guid.rs"));
+
+/// The table and the default geometry: immutable, built once per process.
+fn interface() -> &'static (Vec<VarSpec>, Geometry) {
+    static TABLE: OnceLock<(Vec<VarSpec>, Geometry)> = OnceLock::new();
+    TABLE.get_or_init(|| {
+        let g = Geometry::from_json(DEFAULT_GEOMETRY_JSON)
+            .expect("the bundled default geometry is valid");
+        (table::table(&g), g)
+    })
+}
+
+/// Every variable of the FMU, in the order of `modelDescription.xml`.
+pub fn variables() -> &'static [VarSpec] {
+    &interface().0
+}
+
+/// The variable of that name, the one lookup by name (tests, examples, tools).
+pub fn by_name(name: &str) -> Option<&'static VarSpec> {
+    variables().iter().find(|s| s.name == name)
+}
+
+/// The default geometry bundled in the binary (`data/default-geometry.json`).
+pub fn default_geometry() -> &'static Geometry {
+    &interface().1
+}

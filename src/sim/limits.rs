@@ -1,0 +1,15 @@
+//! Physical limits of the simulation's inputs and settings: the one source of the ranges that
+//! the simulation checks and that the variable table declares as `min`/`max`. Import-free, so
+//! that `build.rs` compiles it too.
+
+/// Largest spool speed accepted (rad/s): about 95 000 rev/min.
+pub const MAX_SPEED: f64 = 1e4;
+
+/// Largest rub contact stiffness accepted (N/m). Contact stiffnesses of rubbing discs and
+/// casings lie around 1e6 to 1e9 N/m (the paper's Table 2: 8e6 N/m); beyond 1e10 N/m the
+/// contact oscillates far faster than any internal step resolves.
+pub const MAX_RUB_STIFFNESS: f64 = 1e10;
+
+/// Shortest communication step (s): below it `1 / (beta h^2)` loses all precision and soon
+/// overflows.
+pub const MIN_STEP: f64 = 1e-12;
