@@ -18,7 +18,10 @@
 //!   (isotropic systems at rest) are rotated within their eigenspace into the two circular
 //!   whirls, so each pair is one forward and one backward mode.
 
-use faer::{Mat, Side, c64};
+use faer::diag::Diag;
+use faer::dyn_stack::{MemBuffer, MemStack};
+use faer::linalg::evd::{ComputeEigenvectors, EvdParams, SchurParams, evd_real, evd_scratch};
+use faer::{Auto, Mat, Par, Side, Spec, c64};
 
 use crate::model::{Dof, Model, Structure, TorsionBc};
 
@@ -212,11 +215,7 @@ fn eigenpairs(
         (false, true) => -ks[(i - n, j)] / scale,
         (false, false) => -ds[(i - n, j - n)],
     });
-    let evd = a
-        .eigen()
-        .map_err(|e| ModalError::EigenSolver(format!("{e:?}")))?;
-    let s = evd.S().column_vector();
-    let u = evd.U();
+    let (s, u) = real_eigen(&a)?;
     let back = |j: usize| {
         // phi = L^-T p, real and imaginary parts separately.
         let mut re = Mat::from_fn(n, 1, |i, _| u[(i, j)].re);
@@ -235,6 +234,78 @@ fn eigenpairs(
         .map(|j| (s[j], back(j)))
         .collect();
     Ok(raw)
+}
+
+/// Eigenvalues and right eigenvectors of a real square matrix, as `(lambda, U)` with the vector
+/// of `lambda[j]` in column `j` of `U`; a complex pair is listed as both conjugates.
+///
+/// The real Schur form is computed by the unblocked double-shift QR (Francis steps with
+/// exceptional shifts, at most `30 max(10, n)` steps in all), not by faer's default
+/// blocked multishift QR with aggressive early deflation, which hangs on matrices with an
+/// exactly repeated complex pair. That solver bubble-sorts the diagonal blocks of each deflation
+/// window by `|t11| + sqrt(|t21 t12|)`, a measure that depends on the block's standardisation and
+/// not only on its eigenvalues, and it restarts each pass up to the position after its last
+/// exchange, so the range does not shrink when that exchange involved the last two blocks (the
+/// sort of LAPACK's dlaqr3 shrinks it by a block every pass). Two 2x2 blocks of one repeated pair
+/// differ in that measure by rounding only, and exchanging them gives back the same two
+/// measures in the same order: they are exchanged again on every pass, forever. Every lateral
+/// mode of a system with isotropic bearings at rest is such a pair (the x and y planes are the
+/// same problem), so the default solver would hang at 0 rev/min, and the unblocked QR is used at
+/// every speed: it never reorders blocks. It costs two to three times the blocked QR at the size
+/// of the default model (334 states: about 70 ms against 30 ms).
+fn real_eigen(a: &Mat<f64>) -> Result<(Vec<c64>, Mat<c64>), ModalError> {
+    let n = a.nrows();
+    let par = Par::Seq;
+    let mut params: Spec<EvdParams, f64> = Spec::new(Auto::<f64>::auto());
+    params.schur = SchurParams {
+        // multishift_qr hands every matrix below this dimension to the unblocked QR.
+        blocking_threshold: usize::MAX,
+        ..Auto::<f64>::auto()
+    };
+    let mut s_re = Diag::<f64>::zeros(n);
+    let mut s_im = Diag::<f64>::zeros(n);
+    let mut ur = Mat::<f64>::zeros(n, n);
+    let mut buf = MemBuffer::new(evd_scratch::<f64>(
+        n,
+        ComputeEigenvectors::No,
+        ComputeEigenvectors::Yes,
+        par,
+        params,
+    ));
+    evd_real(
+        a.as_ref(),
+        s_re.as_mut(),
+        s_im.as_mut(),
+        None,
+        Some(ur.as_mut()),
+        par,
+        MemStack::new(&mut buf),
+        params,
+    )
+    .map_err(|e| ModalError::EigenSolver(format!("{e:?}")))?;
+    // A complex pair (j, j + 1) has lambda_j = re + i im with the vector ur_j + i ur_{j+1}, and
+    // the conjugates at j + 1.
+    let mut lambda = vec![c64::new(0.0, 0.0); n];
+    let mut u = Mat::<c64>::zeros(n, n);
+    let mut j = 0;
+    while j < n {
+        if s_im[j] == 0.0 || j + 1 == n {
+            lambda[j] = c64::new(s_re[j], 0.0);
+            for i in 0..n {
+                u[(i, j)] = c64::new(ur[(i, j)], 0.0);
+            }
+            j += 1;
+        } else {
+            lambda[j] = c64::new(s_re[j], s_im[j]);
+            lambda[j + 1] = lambda[j].conj();
+            for i in 0..n {
+                u[(i, j)] = c64::new(ur[(i, j)], ur[(i, j + 1)]);
+                u[(i, j + 1)] = u[(i, j)].conj();
+            }
+            j += 2;
+        }
+    }
+    Ok((lambda, u))
 }
 
 /// With free-free torsion, the map `q = T r` onto the displacements whose torsion is
