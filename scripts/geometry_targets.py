@@ -76,9 +76,12 @@ UM = 1e6
 
 # ---------------------------------------------------------------- CLI: modal and Campbell
 
-def cli(bin_path, *args):
+def cli(bin_path, *args, timeout=120):
+    """Rows of a `dual-rotor` command's CSV output. A run that does not finish within `timeout`
+    seconds raises subprocess.TimeoutExpired (the eigen solver has been seen to stall on a valid
+    geometry at exactly 0 rev/min)."""
     out = subprocess.run([bin_path, *map(str, args)], check=True, capture_output=True,
-                         text=True).stdout
+                         text=True, timeout=timeout).stdout
     rows = list(csv.DictReader(io.StringIO(out)))
     for r in rows:
         r["mode"] = int(r["mode"])
@@ -148,6 +151,57 @@ def campbell_3000(geom, bin_path, rpm=3000.0):
                     "second_backward_hz": bwd[1] if len(bwd) > 1 else None,
                     "second_forward_hz": fwd[1] if len(fwd) > 1 else None})
     return out
+
+
+def plausibility(g):
+    """Section walls, disc shapes and bearing damping of the geometry, for the plausibility table:
+    for each tube od, id, wall t, od/t and mass per length; for each disc m, Id, Ip, the gyration
+    radius r_g = sqrt(Ip/m), the radius sqrt(2 Ip/m) of the uniform disc with that Ip and m, and
+    the width w = sqrt(12 (Id - Ip/2)/m) of the uniform disc with that Id (an axisymmetric body has
+    Id >= Ip/2); for each bearing its damping."""
+    rho = {k: v["rho_kg_per_m3"] for k, v in g["materials"].items()}
+    secs = []
+    for st in ("lp", "hp", "casing"):
+        for i, e in enumerate(g[st]["elements"]):
+            od, id_ = e["outer_diameter_m"], e["inner_diameter_m"]
+            t = (od - id_) / 2
+            secs.append({"structure": st, "segment": i + 1, "elements": e["count"], "od_m": od,
+                         "id_m": id_, "wall_m": t, "od_over_t": od / t if t > 0 else None,
+                         "mass_per_m": rho[g[st]["material"]] * np.pi / 4 * (od ** 2 - id_ ** 2)})
+    discs = []
+    for d in g["discs"]:
+        m, Id, Ip = d["mass_kg"], d["Id_kg_m2"], d["Ip_kg_m2"]
+        w2 = 12 * (Id - Ip / 2) / m
+        discs.append({"name": d["name"], "m": m, "Id": Id, "Ip": Ip, "r_g": float(np.sqrt(Ip / m)),
+                      "uniform_radius": float(np.sqrt(2 * Ip / m)),
+                      "width": float(np.sqrt(max(w2, 0.0))) if w2 >= -1e-6 * Id / m else None})
+    bearings = [{"name": b["name"], "k": b["kxx_N_per_m"], "c": b["cxx_N_s_per_m"]}
+                for b in g["bearings"]]
+    return {"sections": secs, "discs": discs, "bearings": bearings}
+
+
+def print_plausibility(pl, rd):
+    print("## Plausibility of the design (sections, discs, bearings)\n")
+    print("| structure | segment | elements | od (mm) | id (mm) | wall (mm) | od/wall | mass per m (kg/m) |")
+    print("|---|---:|---:|---:|---:|---:|---:|---:|")
+    for s in pl["sections"]:
+        print(f"| {s['structure']} | {s['segment']} | {s['elements']} | {s['od_m'] * 1e3:.2f} | "
+              f"{s['id_m'] * 1e3:.2f} | {s['wall_m'] * 1e3:.2f} | {fmt(s['od_over_t'], '.0f')} | "
+              f"{s['mass_per_m']:.3f} |")
+    print(f"\n| disc | m (kg) | Id (kg m2) | Ip (kg m2) | r_g = sqrt(Ip/m) (m) | uniform-disc radius (m) | "
+          f"uniform-disc width from Id (m) |")
+    print("|---|---:|---:|---:|---:|---:|---:|")
+    for d in pl["discs"]:
+        print(f"| {d['name']} | {d['m']:.3f} | {d['Id']:.5f} | {d['Ip']:.5f} | {d['r_g']:.3f} | "
+              f"{d['uniform_radius']:.3f} | {fmt(d['width'], '.3f', 'Id < Ip/2')} |")
+    d1 = pl["discs"][0]
+    print(f"\ndisc 1 gyration radius {d1['r_g']:.3f} m = {d1['r_g'] / rd:.2f} x its rim radius {rd} m "
+          f"({'below' if d1['r_g'] < rd else 'ABOVE'} the rim; a uniform disc has 0.71)")
+    print("\n| bearing | k (N/m) | c (N s/m) |")
+    print("|---|---:|---:|")
+    for b in pl["bearings"]:
+        print(f"| {b['name']} | {b['k']:.4g} | {b['c']:.4g} |")
+    print()
 
 
 # ---------------------------------------------------------------- FMU cases
@@ -262,6 +316,10 @@ def main():
                "unbalance's lateral-torsional coupling (not yet in the FMU)"}
     print(f"# geometry targets: {summary['geometry']}")
     print(f"{gdata.get('title', '')}\n")
+
+    pl = plausibility(gdata)
+    summary["plausibility"] = pl
+    print_plausibility(pl, rd)
 
     # Table 1
     t1 = table1(geom, a.bin)
