@@ -22,7 +22,8 @@ use std::sync::Mutex;
 
 use common::fmi::{Args, Entry, Fmu, W3000, vr};
 use dual_rotor_casing::fmi2::ffi::*;
-use dual_rotor_casing::fmi2::instance::{Fsm, Value, interface};
+use dual_rotor_casing::fmi2::fsm::Fsm;
+use dual_rotor_casing::fmi2::instance::{Value, interface};
 use dual_rotor_casing::fmi2::state;
 use dual_rotor_casing::fmi2::*;
 use dual_rotor_casing::sim::MIN_STEP;

@@ -6,6 +6,7 @@ use std::ffi::CString;
 use std::path::{Path, PathBuf};
 
 use super::ffi::{Fmi2CallbackLogger, Fmi2ComponentEnvironment, Fmi2Status};
+use super::fsm::{Api, Fsm, Outcome};
 use super::state;
 use crate::model::geometry::{CasingModel, Geometry, TorsionBc};
 use crate::model::{Dof, Structure};
@@ -15,109 +16,6 @@ use crate::vars::table::{
     Axis, BEARINGS, CASING_NODES, Causality, Comp, DISCS, HP_NODES, LOG_CATEGORIES, LP_NODES, Part,
     Rotor, Start, Type, Var, VarSpec, Variability,
 };
-
-/// FMI 2.0 Co-Simulation states (section 4.2.4).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Fsm {
-    Instantiated,
-    InitializationMode,
-    StepComplete,
-    StepFailed,
-    StepCanceled,
-    Terminated,
-    Error,
-    Fatal,
-}
-
-impl Fsm {
-    /// Every state, in the order of their codes.
-    const ALL: [Fsm; 8] = [
-        Fsm::Instantiated,
-        Fsm::InitializationMode,
-        Fsm::StepComplete,
-        Fsm::StepFailed,
-        Fsm::StepCanceled,
-        Fsm::Terminated,
-        Fsm::Error,
-        Fsm::Fatal,
-    ];
-
-    pub fn code(self) -> u8 {
-        self as u8
-    }
-    pub fn from_code(c: u8) -> Option<Self> {
-        Self::ALL.get(c as usize).copied()
-    }
-}
-
-/// The API functions whose calls depend on the state.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Api {
-    SetDebugLogging,
-    SetupExperiment,
-    EnterInitializationMode,
-    ExitInitializationMode,
-    Terminate,
-    Reset,
-    Get,
-    Set,
-    GetFmuState,
-    SetFmuState,
-    FreeFmuState,
-    SerializeFmuState,
-    DeSerializeFmuState,
-    DirectionalDerivative,
-    SetInputDerivatives,
-    GetOutputDerivatives,
-    DoStep,
-    CancelStep,
-    GetStatus,
-}
-
-/// The table of section 4.2.4: in which states each function may be called.
-pub fn allowed(api: Api) -> &'static [Fsm] {
-    use Fsm::*;
-    const ALL_BUT_FATAL: &[Fsm] = &[
-        Instantiated,
-        InitializationMode,
-        StepComplete,
-        StepFailed,
-        StepCanceled,
-        Terminated,
-        Error,
-    ];
-    match api {
-        Api::SetDebugLogging | Api::Reset | Api::FreeFmuState => ALL_BUT_FATAL,
-        Api::SetupExperiment | Api::EnterInitializationMode => &[Instantiated],
-        Api::ExitInitializationMode => &[InitializationMode],
-        Api::Terminate => &[StepComplete, StepFailed, StepCanceled],
-        Api::Get => &[
-            InitializationMode,
-            StepComplete,
-            StepFailed,
-            StepCanceled,
-            Terminated,
-            Error,
-        ],
-        Api::Set => &[Instantiated, InitializationMode, StepComplete],
-        Api::GetFmuState | Api::SetFmuState | Api::SerializeFmuState | Api::DeSerializeFmuState => {
-            ALL_BUT_FATAL
-        }
-        Api::DirectionalDerivative => &[
-            InitializationMode,
-            StepComplete,
-            StepFailed,
-            StepCanceled,
-            Terminated,
-            Error,
-        ],
-        Api::SetInputDerivatives => &[Instantiated, InitializationMode, StepComplete],
-        Api::GetOutputDerivatives => &[StepComplete, StepFailed, StepCanceled, Terminated, Error],
-        Api::DoStep => &[StepComplete],
-        Api::CancelStep => &[StepComplete, StepFailed, StepCanceled],
-        Api::GetStatus => &[StepComplete, StepFailed, StepCanceled, Terminated],
-    }
-}
 
 /// The variable table and the default geometry (see [`crate::vars::variables`]).
 pub fn interface() -> (&'static [VarSpec], &'static Geometry) {
@@ -200,7 +98,8 @@ impl Logger {
 
 pub struct Instance {
     pub logger: Logger,
-    pub fsm: Fsm,
+    /// Changed only by [`Self::transition`].
+    fsm: Fsm,
     pub values: Vec<Value>,
     /// Whether the importer set each variable (explicit parameters override the geometry file).
     pub explicit: Vec<bool>,
@@ -274,22 +173,15 @@ impl Instance {
         }
     }
 
-    /// Check the state for `api`; on failure the call is an error and says which states allow it.
-    pub fn check(&self, api: Api, name: &str) -> R<()> {
-        if allowed(api).contains(&self.fsm) {
-            Ok(())
-        } else if self.fsm == Fsm::Fatal {
-            Err((
-                Fmi2Status::Fatal,
-                format!("{name}: the instance is unusable after a fatal error"),
-            ))
-        } else {
-            error(format!(
-                "{name} is not allowed in state {:?} (allowed: {:?}); after an error call fmi2Reset",
-                self.fsm,
-                allowed(api)
-            ))
-        }
+    /// The state of the FMI state machine.
+    pub fn fsm(&self) -> Fsm {
+        self.fsm
+    }
+
+    /// Move the state machine on after a call of `api` that ended with `outcome`: the one
+    /// place where the state changes (see [`super::fsm::next`]).
+    pub fn transition(&mut self, api: Api, outcome: Outcome) {
+        self.fsm = super::fsm::next(self.fsm, api, outcome);
     }
 
     /// Reset to the state right after instantiation.
@@ -297,7 +189,6 @@ impl Instance {
         let (vars, _) = interface();
         self.values = vars.iter().map(start_value).collect();
         self.explicit = vec![false; vars.len()];
-        self.fsm = Fsm::Instantiated;
         self.start_time = 0.0;
         self.stop_time = None;
         self.time = 0.0;
@@ -851,7 +742,6 @@ impl Instance {
             Err(e) => {
                 self.last_successful_time = sim.time();
                 self.time = sim.time();
-                self.fsm = Fsm::StepFailed;
                 Err((
                     Fmi2Status::Discard,
                     format!(
@@ -933,8 +823,9 @@ impl Instance {
         }))
     }
 
-    /// Restore a saved state (bytes already validated for framing by [`state::decode`]).
-    pub fn restore(&mut self, bytes: &[u8]) -> R<()> {
+    /// Restore a saved state (bytes already validated for framing by [`state::decode`]);
+    /// returns the state machine's state it was saved in.
+    pub fn restore(&mut self, bytes: &[u8]) -> R<Fsm> {
         let saved = state::decode(bytes)
             .map_err(|e| (Fmi2Status::Error, format!("FMU state rejected: {e}")))?;
         let (vars, _) = interface();
@@ -1010,10 +901,6 @@ impl Instance {
         }
         self.time = saved.time;
         self.last_successful_time = saved.last_successful_time;
-        self.fsm = match saved.fsm {
-            Fsm::StepFailed | Fsm::StepCanceled => Fsm::StepComplete,
-            f => f,
-        };
-        Ok(())
+        Ok(saved.fsm)
     }
 }

@@ -2,13 +2,14 @@
 //!
 //! Each export checks its pointers, converts them to slices and strings, and calls the safe
 //! [`Instance`] inside one panic boundary; no panic crosses into the host (a caught panic is
-//! `fmi2Fatal`). The state machine is the table in [`instance::allowed`]. A call in the wrong
-//! state returns `fmi2Error` and changes nothing; an error while executing a call puts the
-//! instance into the error state, from which `fmi2Reset` (or `fmi2SetFMUstate`) recovers.
+//! `fmi2Fatal`). The state machine is [`fsm`]: a call in the wrong state returns `fmi2Error` and
+//! changes nothing; an error while executing a call puts the instance into the error state, from
+//! which `fmi2Reset` (or `fmi2SetFMUstate`) recovers.
 
 #![allow(non_snake_case)]
 
 pub mod ffi;
+pub mod fsm;
 pub mod instance;
 pub mod state;
 pub mod uri;
@@ -17,7 +18,8 @@ use std::ffi::{CStr, CString, c_char, c_int, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
 use ffi::*;
-use instance::{Api, Fsm, Instance, Logger, Value, interface};
+use fsm::{Api, Outcome};
+use instance::{Instance, Logger, Value, interface};
 
 use crate::vars::GUID;
 use crate::vars::table::LOG_CATEGORIES;
@@ -41,10 +43,10 @@ fn category_of(status: Fmi2Status) -> &'static str {
 }
 
 /// Run `f` on the instance behind `c` inside the panic boundary, after the state check for
-/// `api`. Errors are logged; an execution error puts the instance into the error state.
+/// `api`. Errors are logged; the state machine moves on by how the call ended.
 unsafe fn with<F>(c: Fmi2Component, name: &str, api: Api, f: F) -> Fmi2Status
 where
-    F: FnOnce(&mut Handle) -> Result<(), (Fmi2Status, String)>,
+    F: FnOnce(&mut Handle) -> Result<Outcome, (Fmi2Status, String)>,
 {
     let r = catch_unwind(AssertUnwindSafe(|| {
         if c.is_null() {
@@ -56,24 +58,34 @@ where
         if h.magic != HANDLE_MAGIC {
             return Fmi2Status::Error;
         }
-        if let Err((status, msg)) = h.inst.check(api, name) {
-            h.inst.logger.log(status, category_of(status), &msg);
+        if let Err(e) = fsm::check(h.inst.fsm(), api) {
+            let status = if e.state == fsm::Fsm::Fatal {
+                Fmi2Status::Fatal
+            } else {
+                Fmi2Status::Error
+            };
+            h.inst
+                .logger
+                .log(status, category_of(status), &format!("{name}: {e}"));
             return status;
         }
-        match f(h) {
-            Ok(()) => Fmi2Status::Ok,
+        let (status, outcome) = match f(h) {
+            Ok(outcome) => (Fmi2Status::Ok, outcome),
             Err((status, msg)) => {
                 h.inst
                     .logger
                     .log(status, category_of(status), &format!("{name}: {msg}"));
-                if status == Fmi2Status::Error {
-                    h.inst.fsm = Fsm::Error;
-                } else if status == Fmi2Status::Fatal {
-                    h.inst.fsm = Fsm::Fatal;
-                }
-                status
+                let outcome = match status {
+                    Fmi2Status::Discard => Outcome::Discard,
+                    Fmi2Status::Error => Outcome::Error,
+                    Fmi2Status::Fatal => Outcome::Fatal,
+                    Fmi2Status::Ok | Fmi2Status::Warning | Fmi2Status::Pending => Outcome::Ok,
+                };
+                (status, outcome)
             }
-        }
+        };
+        h.inst.transition(api, outcome);
+        status
     }));
     r.unwrap_or_else(|_| {
         // The instance may be inconsistent: mark it fatal if we can still reach it.
@@ -82,7 +94,7 @@ where
             // SAFETY: as above; only the plain fields are touched.
             unsafe {
                 if (*h).magic == HANDLE_MAGIC {
-                    (*h).inst.fsm = Fsm::Fatal;
+                    (*h).inst.transition(api, Outcome::Fatal);
                     (*h).inst.logger.log(
                         Fmi2Status::Fatal,
                         "logStatusError",
@@ -284,7 +296,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
                 }
                 l.debug = l.categories.iter().any(|c| *c);
             }
-            Ok(())
+            Ok(Outcome::Ok)
         })
     }
 }
@@ -304,6 +316,7 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
         with(c, "fmi2SetupExperiment", Api::SetupExperiment, |h| {
             h.inst
                 .setup_experiment(start_time, (stop_time_defined != 0).then_some(stop_time))
+                .map(|()| Outcome::Ok)
         })
     }
 }
@@ -317,10 +330,7 @@ pub unsafe extern "C" fn fmi2EnterInitializationMode(c: Fmi2Component) -> Fmi2St
             c,
             "fmi2EnterInitializationMode",
             Api::EnterInitializationMode,
-            |h| {
-                h.inst.fsm = Fsm::InitializationMode;
-                Ok(())
-            },
+            |_| Ok(Outcome::Ok),
         )
     }
 }
@@ -336,8 +346,7 @@ pub unsafe extern "C" fn fmi2ExitInitializationMode(c: Fmi2Component) -> Fmi2Sta
             Api::ExitInitializationMode,
             |h| {
                 h.inst.ensure_sim()?;
-                h.inst.fsm = Fsm::StepComplete;
-                Ok(())
+                Ok(Outcome::Ok)
             },
         )
     }
@@ -347,12 +356,7 @@ pub unsafe extern "C" fn fmi2ExitInitializationMode(c: Fmi2Component) -> Fmi2Sta
 /// FMI 2.0 pointer rules.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2Terminate(c: Fmi2Component) -> Fmi2Status {
-    unsafe {
-        with(c, "fmi2Terminate", Api::Terminate, |h| {
-            h.inst.fsm = Fsm::Terminated;
-            Ok(())
-        })
-    }
+    unsafe { with(c, "fmi2Terminate", Api::Terminate, |_| Ok(Outcome::Ok)) }
 }
 
 /// # Safety
@@ -362,7 +366,7 @@ pub unsafe extern "C" fn fmi2Reset(c: Fmi2Component) -> Fmi2Status {
     unsafe {
         with(c, "fmi2Reset", Api::Reset, |h| {
             h.inst.reset();
-            Ok(())
+            Ok(Outcome::Ok)
         })
     }
 }
@@ -392,7 +396,7 @@ unsafe fn get_values<T>(
                     )
                 })?;
             }
-            Ok(())
+            Ok(Outcome::Ok)
         })
     }
 }
@@ -413,7 +417,7 @@ unsafe fn set_values<T: Copy>(
                 let value = conv(*x).ok_or_else(|| null("a string value"))?;
                 h.inst.set(*v, value)?;
             }
-            Ok(())
+            Ok(Outcome::Ok)
         })
     }
 }
@@ -532,7 +536,7 @@ pub unsafe extern "C" fn fmi2GetString(
             for (o, s) in out.iter_mut().zip(&h.strings) {
                 *o = s.as_ptr();
             }
-            Ok(())
+            Ok(Outcome::Ok)
         })
     }
 }
@@ -632,7 +636,7 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: Fmi2Component, state: *mut Fmi2FmuSt
                 h.inst.states.insert(p as usize);
                 *state = p;
             }
-            Ok(())
+            Ok(Outcome::Ok)
         })
     }
 }
@@ -645,7 +649,7 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: Fmi2Component, state: Fmi2FmuState) 
         with(c, "fmi2SetFMUstate", Api::SetFmuState, |h| {
             known_state(h, state)?;
             let bytes = (*(state as *const Vec<u8>)).clone();
-            h.inst.restore(&bytes)
+            h.inst.restore(&bytes).map(Outcome::Restored)
         })
     }
 }
@@ -660,13 +664,13 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
     unsafe {
         with(c, "fmi2FreeFMUstate", Api::FreeFmuState, |h| {
             if state.is_null() || (*state).is_null() {
-                return Ok(());
+                return Ok(Outcome::Ok);
             }
             known_state(h, *state)?;
             h.inst.states.remove(&(*state as usize));
             drop(Box::from_raw(*state as *mut Vec<u8>));
             *state = std::ptr::null_mut();
-            Ok(())
+            Ok(Outcome::Ok)
         })
     }
 }
@@ -690,7 +694,7 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
                     return Err(null("size"));
                 }
                 *size = (*(state as *const Vec<u8>)).len();
-                Ok(())
+                Ok(Outcome::Ok)
             },
         )
     }
@@ -718,7 +722,7 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
             let out =
                 slice_mut(bytes as *mut u8, data.len()).ok_or_else(|| null("serializedState"))?;
             out.copy_from_slice(data);
-            Ok(())
+            Ok(Outcome::Ok)
         })
     }
 }
@@ -752,7 +756,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
                 let p = Box::into_raw(Box::new(data.to_vec())) as Fmi2FmuState;
                 h.inst.states.insert(p as usize);
                 *state = p;
-                Ok(())
+                Ok(Outcome::Ok)
             },
         )
     }
@@ -807,7 +811,7 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
                 for i in 0..n {
                     h.inst.set_input_derivative(vrs[i], orders[i], vals[i])?;
                 }
-                Ok(())
+                Ok(Outcome::Ok)
             },
         )
     }
@@ -851,6 +855,7 @@ pub unsafe extern "C" fn fmi2DoStep(
         with(c, "fmi2DoStep", Api::DoStep, |h| {
             h.inst
                 .do_step(current_communication_point, communication_step_size)
+                .map(|()| Outcome::Ok)
         })
     }
 }
@@ -881,7 +886,7 @@ unsafe fn status_out<T>(
                 return Err(null("value"));
             }
             *out = f(&h.inst)?;
-            Ok(())
+            Ok(Outcome::Ok)
         })
     }
 }

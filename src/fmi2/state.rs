@@ -6,7 +6,8 @@
 //! and its payload), explicit flags (one byte each), the simulation state (u8 flag, u32 count +
 //! f64s), and a trailing FNV-1a 64-bit checksum of everything before it.
 
-use super::instance::{Fsm, Value};
+use super::fsm::Fsm;
+use super::instance::Value;
 use crate::vars::GUID;
 
 const MAGIC: &[u8; 8] = b"DRCSTATE";
