@@ -15,13 +15,18 @@ mod geometry;
 #[path = "src/vars/table.rs"]
 mod table;
 
+#[allow(dead_code, clippy::all)]
+#[path = "src/vars/value.rs"]
+mod value;
+
 use std::io;
 use std::path::PathBuf;
 
 use quick_xml::Writer;
 use quick_xml::events::{BytesDecl, Event};
 
-use table::{Causality, Start, Type, VarSpec, Variability};
+use table::{Causality, Type, VarSpec, Variability};
+use value::Value;
 
 const MODEL_IDENTIFIER: &str = "DualRotorCasing";
 const DESCRIPTION: &str = "Rub-impact dynamics of a dual-rotor aero-engine (LP and HP Timoshenko-beam rotors on \
@@ -35,6 +40,7 @@ fn main() {
     for f in [
         "build.rs",
         "src/vars/table.rs",
+        "src/vars/value.rs",
         "src/model/geometry.rs",
         "data/default-geometry.json",
     ] {
@@ -68,7 +74,7 @@ fn check(vars: &[VarSpec]) {
             "{}: value reference must be its 1-based position",
             v.name
         );
-        if let Some(Start::Real(x)) = &v.start {
+        if let Some(Value::Real(x)) = &v.start {
             assert!(x.is_finite(), "{}: start value {x} is not finite", v.name);
         }
         if let Some(u) = v.unit {
@@ -271,10 +277,10 @@ fn scalar_variable(w: &mut W, v: &VarSpec) -> io::Result<()> {
         .with_attribute(("variability", variability(v.variability)))
         .write_inner_content(|w| {
             let start = v.start.as_ref().map(|s| match s {
-                Start::Real(x) => real(*x),
-                Start::Integer(n) => n.to_string(),
-                Start::Boolean(b) => b.to_string(),
-                Start::String(s) => s.clone(),
+                Value::Real(x) => real(*x),
+                Value::Integer(n) => n.to_string(),
+                Value::Boolean(b) => b.to_string(),
+                Value::Str(s) => s.clone(),
             });
             let mut attrs: Vec<(&str, &str)> = Vec::new();
             let tag = match v.ty {

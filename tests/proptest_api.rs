@@ -23,11 +23,12 @@ use std::sync::Mutex;
 use common::fmi::{Args, Entry, Fmu, W3000, vr};
 use dual_rotor_casing::fmi2::ffi::*;
 use dual_rotor_casing::fmi2::fsm::Fsm;
-use dual_rotor_casing::fmi2::instance::{Value, interface};
+use dual_rotor_casing::fmi2::instance::interface;
 use dual_rotor_casing::fmi2::state;
 use dual_rotor_casing::fmi2::*;
 use dual_rotor_casing::sim::MIN_STEP;
-use dual_rotor_casing::vars::table::{Causality, LOG_CATEGORIES, Start, Type, Variability};
+use dual_rotor_casing::vars::Value;
+use dual_rotor_casing::vars::table::{Causality, LOG_CATEGORIES, Type, Variability};
 use proptest::prelude::*;
 
 /// Cases per run unless PROPTEST_CASES says otherwise.
@@ -310,7 +311,7 @@ fn sane(name: &str, start: f64, f: f64) -> f64 {
 
 fn real_start(v: u32) -> f64 {
     match spec(v).and_then(|s| s.start.as_ref()) {
-        Some(Start::Real(x)) => *x,
+        Some(Value::Real(x)) => *x,
         _ => 0.0,
     }
 }

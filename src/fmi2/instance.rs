@@ -12,36 +12,15 @@ use crate::model::geometry::{CasingModel, Geometry, TorsionBc};
 use crate::model::{Dof, Structure};
 use crate::sim::{self, MAX_RUB_STIFFNESS, MAX_SPEED, MIN_STEP, SimConfig, SimError, Simulation};
 use crate::vars::GUID;
+use crate::vars::Value;
 use crate::vars::table::{
     Axis, BEARINGS, CASING_NODES, Causality, Comp, DISCS, HP_NODES, LOG_CATEGORIES, LP_NODES, Part,
-    Rotor, Start, Type, Var, VarSpec, Variability,
+    Rotor, Type, Var, VarSpec, Variability,
 };
 
 /// The variable table and the default geometry (see [`crate::vars::variables`]).
 pub fn interface() -> (&'static [VarSpec], &'static Geometry) {
     (crate::vars::variables(), crate::vars::default_geometry())
-}
-
-/// A variable's value.
-#[derive(Debug, Clone, PartialEq)]
-pub enum Value {
-    Real(f64),
-    Integer(i32),
-    Boolean(bool),
-    Str(String),
-}
-
-impl std::fmt::Display for Value {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            // Plain for everyday magnitudes, scientific otherwise (1e12, 1e-9, 1e300).
-            Value::Real(x) if *x == 0.0 || (1e-3..1e6).contains(&x.abs()) => write!(f, "{x}"),
-            Value::Real(x) => write!(f, "{x:e}"),
-            Value::Integer(x) => write!(f, "{x}"),
-            Value::Boolean(x) => write!(f, "{x}"),
-            Value::Str(x) => write!(f, "{x:?}"),
-        }
-    }
 }
 
 /// Copied logger callback and the debug-logging settings.
@@ -124,18 +103,7 @@ fn error<T>(msg: impl Into<String>) -> R<T> {
 }
 
 fn start_value(s: &VarSpec) -> Value {
-    match &s.start {
-        Some(Start::Real(v)) => Value::Real(*v),
-        Some(Start::Integer(v)) => Value::Integer(*v),
-        Some(Start::Boolean(v)) => Value::Boolean(*v),
-        Some(Start::String(v)) => Value::Str(v.clone()),
-        None => match s.ty {
-            Type::Real => Value::Real(0.0),
-            Type::Integer | Type::Enumeration(_) => Value::Integer(0),
-            Type::Boolean => Value::Boolean(false),
-            Type::String => Value::Str(String::new()),
-        },
-    }
+    s.start.clone().unwrap_or_else(|| s.ty.zero())
 }
 
 fn rotor_structure(r: Rotor) -> Structure {
@@ -332,14 +300,7 @@ impl Instance {
     /// Set one variable.
     pub fn set(&mut self, vr: u32, v: Value) -> R<()> {
         let s = self.spec(vr)?;
-        let type_ok = matches!(
-            (s.ty, &v),
-            (Type::Real, Value::Real(_))
-                | (Type::Integer | Type::Enumeration(_), Value::Integer(_))
-                | (Type::Boolean, Value::Boolean(_))
-                | (Type::String, Value::Str(_))
-        );
-        if !type_ok {
+        if !s.ty.accepts(&v) {
             return error(format!(
                 "`{}` (value reference {vr}) is of type {:?}",
                 s.name, s.ty
@@ -513,7 +474,7 @@ impl Instance {
         };
         // The default name needs no file: the same geometry is bundled in the binary.
         let default =
-            matches!(&Self::var_spec(Var::Geometry).start, Some(Start::String(d)) if *d == name);
+            matches!(&Self::var_spec(Var::Geometry).start, Some(Value::Str(d)) if *d == name);
         let bundled = |why: String| {
             self.logger.log(
                 Fmi2Status::Warning,
@@ -836,14 +797,7 @@ impl Instance {
             return error("FMU state rejected: it was made by another version of the interface");
         }
         for (s, v) in vars.iter().zip(&saved.values) {
-            let type_ok = matches!(
-                (s.ty, v),
-                (Type::Real, Value::Real(_))
-                    | (Type::Integer | Type::Enumeration(_), Value::Integer(_))
-                    | (Type::Boolean, Value::Boolean(_))
-                    | (Type::String, Value::Str(_))
-            );
-            if !type_ok {
+            if !s.ty.accepts(v) {
                 return error(format!(
                     "FMU state rejected: `{}` has the wrong type",
                     s.name

@@ -19,10 +19,10 @@ use std::panic::{AssertUnwindSafe, catch_unwind};
 
 use ffi::*;
 use fsm::{Api, Outcome};
-use instance::{Instance, Logger, Value, interface};
+use instance::{Instance, Logger, interface};
 
-use crate::vars::GUID;
 use crate::vars::table::LOG_CATEGORIES;
+use crate::vars::{GUID, Value};
 
 const HANDLE_MAGIC: u64 = 0x4452_4353_464d_5532; // "DRCSFMU2"
 

@@ -7,8 +7,7 @@
 //! f64s), and a trailing FNV-1a 64-bit checksum of everything before it.
 
 use super::fsm::Fsm;
-use super::instance::Value;
-use crate::vars::GUID;
+use crate::vars::{GUID, Value};
 
 const MAGIC: &[u8; 8] = b"DRCSTATE";
 const VERSION: u32 = 1;

@@ -4,11 +4,13 @@ pub use crate::model::geometry;
 pub use crate::sim::limits;
 
 pub mod table;
+pub mod value;
 
 use std::sync::OnceLock;
 
 use geometry::{DEFAULT_GEOMETRY_JSON, Geometry};
 pub use table::{Causality, Type, Var, VarSpec, Variability};
+pub use value::Value;
 
 /// The rendered `modelDescription.xml` (written by `build.rs` from [`table::table`]).
 pub const MODEL_DESCRIPTION: &str = include_str!(concat!(env!("OUT_DIR"), "/modelDescription.xml"));

@@ -9,6 +9,7 @@
 //! any change visible in review.
 
 use super::geometry::Geometry;
+use super::value::Value;
 
 /// Sizes of the interface, fixed by the default geometry; a user geometry must match them.
 pub const LP_NODES: usize = 14;
@@ -40,6 +41,29 @@ pub enum Type {
     String,
     /// An enumeration declared in `<TypeDefinitions>`, accessed as Integer.
     Enumeration(&'static str),
+}
+
+impl Type {
+    /// Whether a value is of this type (enumerations take integers).
+    pub fn accepts(self, v: &Value) -> bool {
+        matches!(
+            (self, v),
+            (Type::Real, Value::Real(_))
+                | (Type::Integer | Type::Enumeration(_), Value::Integer(_))
+                | (Type::Boolean, Value::Boolean(_))
+                | (Type::String, Value::Str(_))
+        )
+    }
+
+    /// The zero of this type: the value of a variable without a start value.
+    pub fn zero(self) -> Value {
+        match self {
+            Type::Real => Value::Real(0.0),
+            Type::Integer | Type::Enumeration(_) => Value::Integer(0),
+            Type::Boolean => Value::Boolean(false),
+            Type::String => Value::Str(String::new()),
+        }
+    }
 }
 
 /// The enumeration types: (name, [(item name, value, description)]).
@@ -145,15 +169,6 @@ pub enum Var {
     VibrationEnergy,
 }
 
-/// A start value.
-#[derive(Debug, Clone, PartialEq)]
-pub enum Start {
-    Real(f64),
-    Integer(i32),
-    Boolean(bool),
-    String(String),
-}
-
 #[derive(Debug, Clone, PartialEq)]
 pub struct VarSpec {
     pub name: String,
@@ -164,7 +179,7 @@ pub struct VarSpec {
     pub causality: Causality,
     pub variability: Variability,
     /// `Some` for parameters and inputs; outputs are calculated.
-    pub start: Option<Start>,
+    pub start: Option<Value>,
     pub unit: Option<&'static str>,
     pub display_unit: Option<&'static str>,
     pub description: String,
@@ -227,7 +242,7 @@ impl Builder {
         ty: Type,
         causality: Causality,
         variability: Variability,
-        start: Option<Start>,
+        start: Option<Value>,
         unit: Option<&'static str>,
         display_unit: Option<&'static str>,
         description: String,
@@ -268,7 +283,7 @@ impl Builder {
             Type::Real,
             Causality::Parameter,
             v,
-            Some(Start::Real(start)),
+            Some(Value::Real(start)),
             unit,
             du,
             d.into(),
@@ -328,7 +343,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
             Type::Real,
             Causality::Input,
             Variability::Continuous,
-            Some(Start::Real(0.0)),
+            Some(Value::Real(0.0)),
             Some("rad/s"),
             Some("rpm"),
             what.to_string(),
@@ -342,7 +357,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
             Type::Real,
             Causality::Input,
             Variability::Continuous,
-            Some(Start::Real(start)),
+            Some(Value::Real(start)),
             Some("kg.m"),
             None,
             format!(
@@ -360,7 +375,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
         Type::Boolean,
         Causality::Parameter,
         Variability::Tunable,
-        Some(Start::Boolean(rub.is_some())),
+        Some(Value::Boolean(rub.is_some())),
         None,
         None,
         "rub law between disc 1 and the casing on or off".into(),
@@ -522,7 +537,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
         Type::Boolean,
         Causality::Parameter,
         Variability::Fixed,
-        Some(Start::Boolean(false)),
+        Some(Value::Boolean(false)),
         None,
         None,
         "start from the linear steady unbalance response instead of rest".into(),
@@ -533,7 +548,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
         Type::Enumeration("CasingModel"),
         Causality::Parameter,
         Variability::Fixed,
-        Some(Start::Integer(1)),
+        Some(Value::Integer(1)),
         None,
         None,
         "casing variant".into(),
@@ -544,7 +559,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
         Type::Enumeration("TorsionBoundary"),
         Causality::Parameter,
         Variability::Fixed,
-        Some(Start::Integer(
+        Some(Value::Integer(
             if g.torsion == super::geometry::TorsionBc::FreeFree {
                 2
             } else {
@@ -561,7 +576,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
         Type::String,
         Causality::Parameter,
         Variability::Fixed,
-        Some(Start::String("default-geometry.json".into())),
+        Some(Value::Str("default-geometry.json".into())),
         None,
         None,
         "geometry file: a name in the FMU's resources/ or an absolute path".into(),
