@@ -1,17 +1,14 @@
 //! A safe FMU instance: the state machine, the variable values, the simulation, logging.
 //! The `extern "C"` layer ([`super`]) converts pointers and calls these methods.
 
-use std::collections::HashSet;
 use std::ffi::CString;
 use std::path::{Path, PathBuf};
 
 use super::ffi::{Fmi2CallbackLogger, Fmi2ComponentEnvironment, Fmi2Status};
 use super::fsm::{Api, Fsm, Outcome};
-use super::state;
 use crate::model::geometry::{CasingModel, Geometry, TorsionBc};
 use crate::model::{Dof, Structure};
 use crate::sim::{self, MAX_RUB_STIFFNESS, MAX_SPEED, MIN_STEP, SimConfig, SimError, Simulation};
-use crate::vars::GUID;
 use crate::vars::Value;
 use crate::vars::table::{
     Axis, BEARINGS, CASING_NODES, Causality, Comp, DISCS, HP_NODES, LOG_CATEGORIES, LP_NODES, Part,
@@ -92,8 +89,6 @@ pub struct Instance {
     pub sim: Option<Simulation>,
     /// The simulation must be rebuilt from the values before it is used.
     pub dirty: bool,
-    /// FMU states this instance handed out and has not freed.
-    pub states: HashSet<usize>,
 }
 
 type R<T> = Result<T, (Fmi2Status, String)>;
@@ -137,7 +132,6 @@ impl Instance {
             rates: [0.0; 2 + DISCS],
             sim: None,
             dirty: true,
-            states: HashSet::new(),
         }
     }
 
@@ -221,7 +215,7 @@ impl Instance {
     }
 
     /// Validate a value for a variable; the message names the variable.
-    fn validate(s: &VarSpec, v: &Value) -> R<()> {
+    pub(super) fn validate(s: &VarSpec, v: &Value) -> R<()> {
         let name = &s.name;
         let bad = |why: &str| error(format!("`{name}` = {v}: {why}"));
         match (s.var, v) {
@@ -595,7 +589,7 @@ impl Instance {
         Ok(g)
     }
 
-    fn build(&self) -> R<Simulation> {
+    pub(super) fn build(&self) -> R<Simulation> {
         let g = self.geometry()?;
         let mut cfg = SimConfig::new(g);
         cfg.casing = if self.var_int(Var::CasingModel) == 2 {
@@ -757,104 +751,5 @@ impl Instance {
             ),
             _ => String::new(),
         }
-    }
-
-    /// Serialise everything needed to continue exactly: values, times, rates, and the
-    /// simulation state.
-    pub fn save(&mut self) -> R<Vec<u8>> {
-        if self.fsm == Fsm::StepComplete || self.fsm == Fsm::StepFailed {
-            self.ensure_sim()?;
-        }
-        let sim_state = if self.dirty {
-            None
-        } else {
-            self.sim.as_ref().map(|s| s.state_to_vec())
-        };
-        Ok(state::encode(&state::Saved {
-            guid: GUID.to_string(),
-            fsm: self.fsm,
-            start_time: self.start_time,
-            stop_time: self.stop_time,
-            time: self.time,
-            last_successful_time: self.last_successful_time,
-            rates: self.rates.to_vec(),
-            values: self.values.clone(),
-            explicit: self.explicit.clone(),
-            sim: sim_state,
-        }))
-    }
-
-    /// Restore a saved state (bytes already validated for framing by [`state::decode`]);
-    /// returns the state machine's state it was saved in.
-    pub fn restore(&mut self, bytes: &[u8]) -> R<Fsm> {
-        let saved = state::decode(bytes)
-            .map_err(|e| (Fmi2Status::Error, format!("FMU state rejected: {e}")))?;
-        let (vars, _) = interface();
-        if saved.values.len() != vars.len()
-            || saved.explicit.len() != vars.len()
-            || saved.rates.len() != 2 + DISCS
-        {
-            return error("FMU state rejected: it was made by another version of the interface");
-        }
-        for (s, v) in vars.iter().zip(&saved.values) {
-            if !s.ty.accepts(v) {
-                return error(format!(
-                    "FMU state rejected: `{}` has the wrong type",
-                    s.name
-                ));
-            }
-            if s.causality != Causality::Output {
-                Self::validate(s, v).map_err(|(st, m)| (st, format!("FMU state rejected: {m}")))?;
-            }
-        }
-        if !matches!(
-            saved.fsm,
-            Fsm::Instantiated
-                | Fsm::InitializationMode
-                | Fsm::StepComplete
-                | Fsm::StepFailed
-                | Fsm::StepCanceled
-                | Fsm::Terminated
-        ) {
-            return error("FMU state rejected: it was saved in an error state");
-        }
-        // Rebuild if the fixed parameters differ from the running simulation's.
-        let old_values = std::mem::replace(&mut self.values, saved.values);
-        let old_explicit = std::mem::replace(&mut self.explicit, saved.explicit);
-        let same_fixed = vars.iter().enumerate().all(|(i, s)| {
-            s.causality == Causality::Output
-                || s.variability == Variability::Tunable
-                || s.causality == Causality::Input
-                || (old_values[i] == self.values[i] && old_explicit[i] == self.explicit[i])
-        });
-        let rebuild = !same_fixed || self.sim.is_none() || self.dirty;
-        let prev = (self.start_time, self.stop_time, self.rates);
-        self.start_time = saved.start_time;
-        self.stop_time = saved.stop_time;
-        self.rates.copy_from_slice(&saved.rates);
-        if let Some(x) = &saved.sim {
-            if rebuild {
-                match self.build() {
-                    Ok(sim) => self.sim = Some(sim),
-                    Err(e) => {
-                        self.values = old_values;
-                        self.explicit = old_explicit;
-                        (self.start_time, self.stop_time, self.rates) = prev;
-                        return Err(e);
-                    }
-                }
-            }
-            let sim = self.sim.as_mut().expect("built");
-            if let Err(e) = sim.state_from_vec(x) {
-                return error(format!("FMU state rejected: {e}"));
-            }
-            self.dirty = false;
-        } else {
-            self.sim = None;
-            self.dirty = true;
-        }
-        self.time = saved.time;
-        self.last_successful_time = saved.last_successful_time;
-        Ok(saved.fsm)
     }
 }

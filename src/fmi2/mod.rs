@@ -11,6 +11,7 @@
 pub mod ffi;
 pub mod fsm;
 pub mod instance;
+mod persist;
 pub mod state;
 pub mod uri;
 
@@ -30,6 +31,8 @@ const HANDLE_MAGIC: u64 = 0x4452_4353_464d_5532; // "DRCSFMU2"
 struct Handle {
     magic: u64,
     inst: Instance,
+    /// The FMU states handed out and not freed.
+    states: state::Registry,
     /// Storage for strings handed out by fmi2GetString (valid until the next call).
     strings: Vec<CString>,
 }
@@ -225,6 +228,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
         let h = Box::new(Handle {
             magic: HANDLE_MAGIC,
             inst: Instance::new(logger, resources),
+            states: state::Registry::default(),
             strings: Vec::new(),
         });
         Box::into_raw(h) as Fmi2Component
@@ -247,11 +251,7 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: Fmi2Component) {
                 return;
             }
             (*h).magic = 0;
-            let b = Box::from_raw(h);
-            for s in &b.inst.states {
-                drop(Box::from_raw(*s as *mut Vec<u8>));
-            }
-            drop(b);
+            drop(Box::from_raw(h));
         }
     }));
 }
@@ -604,17 +604,8 @@ pub unsafe extern "C" fn fmi2SetString(
 // ---------------------------------------------------------------------------------------------
 // FMU state.
 
-fn known_state(h: &Handle, s: Fmi2FmuState) -> Result<(), (Fmi2Status, String)> {
-    if s.is_null() {
-        Err(null("FMUstate"))
-    } else if !h.inst.states.contains(&(s as usize)) {
-        Err((
-            Fmi2Status::Error,
-            "FMUstate was not made by this instance or was freed".into(),
-        ))
-    } else {
-        Ok(())
-    }
+fn state_error(e: state::StateError) -> (Fmi2Status, String) {
+    (Fmi2Status::Error, e.to_string())
 }
 
 /// # Safety
@@ -626,15 +617,11 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: Fmi2Component, state: *mut Fmi2FmuSt
             if state.is_null() {
                 return Err(null("FMUstate pointer"));
             }
-            let bytes = h.inst.save()?;
-            let cur = *state;
-            if !cur.is_null() {
-                known_state(h, cur)?;
-                *(cur as *mut Vec<u8>) = bytes;
+            let bytes = state::encode(&h.inst.save()?);
+            if (*state).is_null() {
+                *state = h.states.add(bytes);
             } else {
-                let p = Box::into_raw(Box::new(bytes)) as Fmi2FmuState;
-                h.inst.states.insert(p as usize);
-                *state = p;
+                h.states.replace(*state, bytes).map_err(state_error)?;
             }
             Ok(Outcome::Ok)
         })
@@ -647,9 +634,10 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: Fmi2Component, state: *mut Fmi2FmuSt
 pub unsafe extern "C" fn fmi2SetFMUstate(c: Fmi2Component, state: Fmi2FmuState) -> Fmi2Status {
     unsafe {
         with(c, "fmi2SetFMUstate", Api::SetFmuState, |h| {
-            known_state(h, state)?;
-            let bytes = (*(state as *const Vec<u8>)).clone();
-            h.inst.restore(&bytes).map(Outcome::Restored)
+            let bytes = h.states.get(state).map_err(state_error)?;
+            let saved = state::decode(bytes)
+                .map_err(|e| (Fmi2Status::Error, format!("FMU state rejected: {e}")))?;
+            h.inst.restore(saved).map(Outcome::Restored)
         })
     }
 }
@@ -666,9 +654,7 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
             if state.is_null() || (*state).is_null() {
                 return Ok(Outcome::Ok);
             }
-            known_state(h, *state)?;
-            h.inst.states.remove(&(*state as usize));
-            drop(Box::from_raw(*state as *mut Vec<u8>));
+            h.states.free(*state).map_err(state_error)?;
             *state = std::ptr::null_mut();
             Ok(Outcome::Ok)
         })
@@ -689,11 +675,11 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
             "fmi2SerializedFMUstateSize",
             Api::SerializeFmuState,
             |h| {
-                known_state(h, state)?;
+                let data = h.states.get(state).map_err(state_error)?;
                 if size.is_null() {
                     return Err(null("size"));
                 }
-                *size = (*(state as *const Vec<u8>)).len();
+                *size = data.len();
                 Ok(Outcome::Ok)
             },
         )
@@ -711,8 +697,7 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
 ) -> Fmi2Status {
     unsafe {
         with(c, "fmi2SerializeFMUstate", Api::SerializeFmuState, |h| {
-            known_state(h, state)?;
-            let data = &*(state as *const Vec<u8>);
+            let data = h.states.get(state).map_err(state_error)?;
             if size < data.len() {
                 return Err((
                     Fmi2Status::Error,
@@ -753,9 +738,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
                         format!("serialized FMU state rejected: {e}"),
                     )
                 })?;
-                let p = Box::into_raw(Box::new(data.to_vec())) as Fmi2FmuState;
-                h.inst.states.insert(p as usize);
-                *state = p;
+                *state = h.states.add(data.to_vec());
                 Ok(Outcome::Ok)
             },
         )

@@ -1,10 +1,15 @@
-//! Serialized FMU state: versioned, self-checking bytes.
+//! FMU states: the serialized format (versioned, self-checking bytes) and the registry of the
+//! states an instance handed out.
 //!
 //! Layout (little endian): magic `DRCSTATE`, format version (u32), GUID (u32 length + UTF-8),
 //! the FSM state (u8), start time, stop time flag (u8) and value, time, last successful time
 //! (f64), input rates (u32 count + f64s), variable values (u32 count, then per value a tag byte
 //! and its payload), explicit flags (one byte each), the simulation state (u8 flag, u32 count +
 //! f64s), and a trailing FNV-1a 64-bit checksum of everything before it.
+
+use std::collections::HashMap;
+use std::ffi::c_void;
+use std::fmt;
 
 use super::fsm::Fsm;
 use crate::vars::{GUID, Value};
@@ -14,6 +19,7 @@ const VERSION: u32 = 1;
 /// Upper bound on any count in the bytes, against absurd allocations from garbage.
 const MAX_COUNT: u32 = 1 << 20;
 
+/// The contents of an FMU state.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Saved {
     pub guid: String,
@@ -27,6 +33,84 @@ pub struct Saved {
     pub explicit: Vec<bool>,
     pub sim: Option<Vec<f64>>,
 }
+
+/// Why bytes or a pointer are not a usable FMU state.
+#[derive(Debug, Clone, PartialEq)]
+pub enum StateError {
+    TooShort {
+        len: usize,
+    },
+    BadMagic,
+    Version {
+        found: u32,
+    },
+    Checksum,
+    /// The bytes end before the field being read.
+    EndsEarly,
+    ImplausibleCount {
+        count: u32,
+    },
+    NotUtf8,
+    ForeignGuid {
+        guid: String,
+    },
+    FsmCode {
+        code: u8,
+    },
+    ValueTag {
+        tag: u8,
+    },
+    SimulationFlag {
+        flag: u8,
+    },
+    StrayBytes {
+        count: usize,
+    },
+    NotFinite {
+        what: &'static str,
+    },
+    /// A NULL `fmi2FMUstate`.
+    Null,
+    /// A pointer that is not a live state of this instance.
+    Unknown,
+}
+
+impl fmt::Display for StateError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            StateError::TooShort { len } => {
+                write!(f, "{len} bytes are too few to be an FMU state")
+            }
+            StateError::BadMagic => {
+                write!(f, "not an FMU state of DualRotorCasing (bad magic number)")
+            }
+            StateError::Version { found } => {
+                write!(
+                    f,
+                    "format version {found}, this FMU reads version {VERSION}"
+                )
+            }
+            StateError::Checksum => write!(f, "checksum mismatch: the bytes are corrupt"),
+            StateError::EndsEarly => write!(f, "the bytes end early"),
+            StateError::ImplausibleCount { count } => write!(f, "implausible count {count}"),
+            StateError::NotUtf8 => write!(f, "a string is not UTF-8"),
+            StateError::ForeignGuid { guid } => {
+                write!(f, "made by another model (GUID {guid}, this FMU is {GUID})")
+            }
+            StateError::FsmCode { code } => write!(f, "bad FSM state code {code}"),
+            StateError::ValueTag { tag } => write!(f, "bad value tag {tag}"),
+            StateError::SimulationFlag { flag } => write!(f, "bad simulation flag {flag}"),
+            StateError::StrayBytes { count } => write!(f, "{count} stray bytes after the state"),
+            StateError::NotFinite { what } => write!(f, "the {what} is not finite"),
+            StateError::Null => write!(f, "FMUstate is NULL"),
+            StateError::Unknown => {
+                write!(f, "FMUstate was not made by this instance or was freed")
+            }
+        }
+    }
+}
+
+impl std::error::Error for StateError {}
 
 /// The trailing checksum: FNV-1a, 64 bit, of the bytes before it. Public so that tools that
 /// build test inputs (the fuzz targets) can make corrupt contents pass the framing check and
@@ -102,70 +186,71 @@ struct Reader<'a> {
 }
 
 impl<'a> Reader<'a> {
-    fn take(&mut self, n: usize) -> Result<&'a [u8], String> {
+    fn take(&mut self, n: usize) -> Result<&'a [u8], StateError> {
         let end = self
             .at
             .checked_add(n)
             .filter(|&e| e <= self.b.len())
-            .ok_or("the bytes end early")?;
+            .ok_or(StateError::EndsEarly)?;
         let s = &self.b[self.at..end];
         self.at = end;
         Ok(s)
     }
-    fn u8(&mut self) -> Result<u8, String> {
+    fn array<const N: usize>(&mut self) -> Result<[u8; N], StateError> {
+        let mut a = [0; N];
+        a.copy_from_slice(self.take(N)?);
+        Ok(a)
+    }
+    fn u8(&mut self) -> Result<u8, StateError> {
         Ok(self.take(1)?[0])
     }
-    fn u32(&mut self) -> Result<u32, String> {
-        Ok(u32::from_le_bytes(self.take(4)?.try_into().unwrap()))
+    fn u32(&mut self) -> Result<u32, StateError> {
+        Ok(u32::from_le_bytes(self.array()?))
     }
-    fn count(&mut self) -> Result<usize, String> {
+    fn count(&mut self) -> Result<usize, StateError> {
         let n = self.u32()?;
         if n > MAX_COUNT {
-            return Err(format!("implausible count {n}"));
+            return Err(StateError::ImplausibleCount { count: n });
         }
         Ok(n as usize)
     }
-    fn f64(&mut self) -> Result<f64, String> {
-        Ok(f64::from_le_bytes(self.take(8)?.try_into().unwrap()))
+    fn f64(&mut self) -> Result<f64, StateError> {
+        Ok(f64::from_le_bytes(self.array()?))
     }
-    fn i32(&mut self) -> Result<i32, String> {
-        Ok(i32::from_le_bytes(self.take(4)?.try_into().unwrap()))
+    fn i32(&mut self) -> Result<i32, StateError> {
+        Ok(i32::from_le_bytes(self.array()?))
     }
-    fn string(&mut self) -> Result<String, String> {
+    fn string(&mut self) -> Result<String, StateError> {
         let n = self.count()?;
-        String::from_utf8(self.take(n)?.to_vec()).map_err(|_| "a string is not UTF-8".into())
+        String::from_utf8(self.take(n)?.to_vec()).map_err(|_| StateError::NotUtf8)
     }
 }
 
 /// Check and decode serialized bytes: magic, version, GUID, checksum and exact length.
-pub fn decode(bytes: &[u8]) -> Result<Saved, String> {
+pub fn decode(bytes: &[u8]) -> Result<Saved, StateError> {
     if bytes.len() < MAGIC.len() + 4 + 8 {
-        return Err(format!(
-            "{} bytes are too few to be an FMU state",
-            bytes.len()
-        ));
+        return Err(StateError::TooShort { len: bytes.len() });
     }
     if &bytes[..8] != MAGIC {
-        return Err("not an FMU state of DualRotorCasing (bad magic number)".into());
+        return Err(StateError::BadMagic);
     }
     let (body, sum) = bytes.split_at(bytes.len() - 8);
     let mut r = Reader { b: body, at: 8 };
     let version = r.u32()?;
     if version != VERSION {
-        return Err(format!(
-            "format version {version}, this FMU reads version {VERSION}"
-        ));
+        return Err(StateError::Version { found: version });
     }
-    if checksum(body) != u64::from_le_bytes(sum.try_into().unwrap()) {
-        return Err("checksum mismatch: the bytes are corrupt".into());
+    let mut trailer = [0; 8];
+    trailer.copy_from_slice(sum);
+    if checksum(body) != u64::from_le_bytes(trailer) {
+        return Err(StateError::Checksum);
     }
     let guid = r.string()?;
     if guid != GUID {
-        return Err(format!(
-            "made by another model (GUID {guid}, this FMU is {GUID})"
-        ));
+        return Err(StateError::ForeignGuid { guid });
     }
-    let fsm = Fsm::from_code(r.u8()?).ok_or("bad FSM state code")?;
+    let code = r.u8()?;
+    let fsm = Fsm::from_code(code).ok_or(StateError::FsmCode { code })?;
     let start_time = r.f64()?;
     let has_stop = r.u8()? != 0;
     let stop = r.f64()?;
@@ -181,7 +266,7 @@ pub fn decode(bytes: &[u8]) -> Result<Saved, String> {
             1 => Value::Integer(r.i32()?),
             2 => Value::Boolean(r.u8()? != 0),
             3 => Value::Str(r.string()?),
-            t => return Err(format!("bad value tag {t}")),
+            tag => return Err(StateError::ValueTag { tag }),
         });
     }
     let n = r.count()?;
@@ -192,10 +277,12 @@ pub fn decode(bytes: &[u8]) -> Result<Saved, String> {
             let n = r.count()?;
             Some((0..n).map(|_| r.f64()).collect::<Result<Vec<_>, _>>()?)
         }
-        f => return Err(format!("bad simulation flag {f}")),
+        flag => return Err(StateError::SimulationFlag { flag }),
     };
     if r.at != body.len() {
-        return Err(format!("{} stray bytes after the state", body.len() - r.at));
+        return Err(StateError::StrayBytes {
+            count: body.len() - r.at,
+        });
     }
     for (what, v) in [
         ("start time", start_time),
@@ -204,11 +291,11 @@ pub fn decode(bytes: &[u8]) -> Result<Saved, String> {
         ("last time", last_successful_time),
     ] {
         if !v.is_finite() {
-            return Err(format!("the {what} is not finite"));
+            return Err(StateError::NotFinite { what });
         }
     }
     if rates.iter().any(|v| !v.is_finite()) {
-        return Err("an input rate is not finite".into());
+        return Err(StateError::NotFinite { what: "input rate" });
     }
     Ok(Saved {
         guid,
@@ -222,6 +309,61 @@ pub fn decode(bytes: &[u8]) -> Result<Saved, String> {
         explicit,
         sim,
     })
+}
+
+/// An `fmi2FMUstate` as the importer holds it: an opaque pointer.
+pub type Handle = *mut c_void;
+
+/// The FMU states an instance handed out and has not freed, by their handles. The registry
+/// owns the serialized bytes; the handle is the address of their box, unique in the process
+/// while the box lives (so a state of another instance is recognised as foreign), and is never
+/// dereferenced.
+#[derive(Debug, Default)]
+pub struct Registry {
+    // The box is the point: its address is the handle, also for an empty state.
+    #[allow(clippy::box_collection)]
+    states: HashMap<usize, Box<Vec<u8>>>,
+}
+
+impl Registry {
+    /// Keep `bytes` as a new state and hand out its handle.
+    pub fn add(&mut self, bytes: Vec<u8>) -> Handle {
+        let b = Box::new(bytes);
+        let key = &*b as *const Vec<u8> as usize;
+        self.states.insert(key, b);
+        key as Handle
+    }
+
+    /// The bytes of a live state.
+    pub fn get(&self, h: Handle) -> Result<&[u8], StateError> {
+        self.find(h).map(|k| self.states[&k].as_slice())
+    }
+
+    /// Overwrite a live state in place (fmi2GetFMUstate with `*state != NULL`).
+    pub fn replace(&mut self, h: Handle, bytes: Vec<u8>) -> Result<(), StateError> {
+        let k = self.find(h)?;
+        if let Some(b) = self.states.get_mut(&k) {
+            **b = bytes;
+        }
+        Ok(())
+    }
+
+    /// Drop a live state; its handle becomes unknown.
+    pub fn free(&mut self, h: Handle) -> Result<(), StateError> {
+        let k = self.find(h)?;
+        self.states.remove(&k);
+        Ok(())
+    }
+
+    fn find(&self, h: Handle) -> Result<usize, StateError> {
+        if h.is_null() {
+            Err(StateError::Null)
+        } else if self.states.contains_key(&(h as usize)) {
+            Ok(h as usize)
+        } else {
+            Err(StateError::Unknown)
+        }
+    }
 }
 
 #[cfg(test)]
@@ -279,6 +421,22 @@ mod tests {
         let mut s = sample();
         s.guid = "{00000000-0000-0000-0000-000000000000}".into();
         let e = decode(&encode(&s)).unwrap_err();
-        assert!(e.contains("another model"), "{e}");
+        assert!(e.to_string().contains("another model"), "{e}");
+    }
+
+    #[test]
+    fn the_registry_knows_its_states() {
+        let mut r = Registry::default();
+        let a = r.add(vec![1, 2]);
+        let b = r.add(vec![3]);
+        assert_ne!(a, b);
+        assert_eq!(r.get(a).unwrap(), [1, 2]);
+        r.replace(a, vec![4]).unwrap();
+        assert_eq!(r.get(a).unwrap(), [4]);
+        r.free(a).unwrap();
+        assert_eq!(r.get(a), Err(StateError::Unknown));
+        assert_eq!(r.free(a), Err(StateError::Unknown));
+        assert_eq!(r.get(std::ptr::null_mut()), Err(StateError::Null));
+        assert_eq!(r.get(b).unwrap(), [3]);
     }
 }
