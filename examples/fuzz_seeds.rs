@@ -11,17 +11,16 @@ use std::ffi::CString;
 use std::path::Path;
 
 use dual_rotor_casing::fmi2::ffi::*;
-use dual_rotor_casing::fmi2::instance::interface;
 use dual_rotor_casing::fmi2::state;
 use dual_rotor_casing::fmi2::*;
 use dual_rotor_casing::model::geometry::DEFAULT_GEOMETRY_JSON;
 use dual_rotor_casing::model::samples::{friswell_5_9_1, friswell_5_9_9};
 use dual_rotor_casing::model::{Geometry, TorsionBc};
 use dual_rotor_casing::vars::GUID;
+use dual_rotor_casing::vars::variables;
 
 fn vr(name: &str) -> u32 {
-    interface()
-        .0
+    variables()
         .iter()
         .find(|s| s.name == name)
         .unwrap_or_else(|| panic!("no variable {name}"))

@@ -18,8 +18,8 @@ use std::ffi::CString;
 use std::time::Instant;
 
 use dual_rotor_casing::fmi2::ffi::*;
-use dual_rotor_casing::fmi2::instance::interface;
 use dual_rotor_casing::fmi2::*;
+use dual_rotor_casing::vars::variables;
 use dual_rotor_casing::vars::{GUID, Type};
 
 const H: f64 = 1e-3;
@@ -67,8 +67,7 @@ fn rss_kib() -> u64 {
 }
 
 fn vr(name: &str) -> u32 {
-    interface()
-        .0
+    variables()
         .iter()
         .find(|s| s.name == name)
         .unwrap_or_else(|| panic!("no variable {name}"))
@@ -160,8 +159,7 @@ fn main() {
             std::process::exit(2);
         }
     };
-    let all: Vec<u32> = interface()
-        .0
+    let all: Vec<u32> = variables()
         .iter()
         .filter(|s| s.ty == Type::Real)
         .map(|s| s.vr)

@@ -7,13 +7,12 @@ mod common;
 
 use common::fmi::{Fmu, W3000, logged, vr};
 use dual_rotor_casing::fmi2::ffi::*;
-use dual_rotor_casing::fmi2::instance::interface;
 use dual_rotor_casing::fmi2::*;
 use dual_rotor_casing::vars::table::{Causality, Type};
+use dual_rotor_casing::vars::variables;
 
 fn real_outputs() -> Vec<u32> {
-    interface()
-        .0
+    variables()
         .iter()
         .filter(|s| s.causality == Causality::Output && s.ty == Type::Real)
         .map(|s| s.vr)

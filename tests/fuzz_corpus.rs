@@ -6,10 +6,10 @@ use std::ffi::CString;
 use std::path::{Path, PathBuf};
 
 use dual_rotor_casing::fmi2::ffi::*;
-use dual_rotor_casing::fmi2::instance::interface;
 use dual_rotor_casing::fmi2::state;
 use dual_rotor_casing::fmi2::*;
 use dual_rotor_casing::model::{CasingModel, Geometry, Model, ModelOptions, TorsionBc};
+use dual_rotor_casing::vars::variables;
 use dual_rotor_casing::vars::{GUID, Type};
 
 const REGENERATE: &str = "if the interface or the state format changed, regenerate the seeds \
@@ -61,14 +61,12 @@ fn instance() -> Fmi2Component {
 
 /// Deserialize, set, step ten internal steps, read every Real: the statuses on the way.
 fn run_state(bytes: &[u8]) -> Vec<Fmi2Status> {
-    let reals: Vec<u32> = interface()
-        .0
+    let reals: Vec<u32> = variables()
         .iter()
         .filter(|s| s.ty == Type::Real)
         .map(|s| s.vr)
         .collect();
-    let step_vr = interface()
-        .0
+    let step_vr = variables()
         .iter()
         .find(|s| s.name == "solver.step")
         .unwrap()

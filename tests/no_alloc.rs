@@ -5,9 +5,9 @@ use std::ffi::CString;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 use dual_rotor_casing::fmi2::ffi::*;
-use dual_rotor_casing::fmi2::instance::interface;
 use dual_rotor_casing::fmi2::*;
 use dual_rotor_casing::vars::GUID;
+use dual_rotor_casing::vars::variables;
 
 struct Counting;
 
@@ -42,7 +42,7 @@ unsafe impl GlobalAlloc for Counting {
 static GLOBAL: Counting = Counting;
 
 fn vr(n: &str) -> u32 {
-    interface().0.iter().find(|s| s.name == n).unwrap().vr
+    variables().iter().find(|s| s.name == n).unwrap().vr
 }
 
 /// An initialised instance with the given spool speeds (rad/s), logging off.

@@ -23,12 +23,12 @@ use std::sync::Mutex;
 use common::fmi::{Args, Entry, Fmu, W3000, vr};
 use dual_rotor_casing::fmi2::ffi::*;
 use dual_rotor_casing::fmi2::fsm::Fsm;
-use dual_rotor_casing::fmi2::instance::interface;
 use dual_rotor_casing::fmi2::state;
 use dual_rotor_casing::fmi2::*;
 use dual_rotor_casing::sim::MIN_STEP;
 use dual_rotor_casing::vars::Value;
 use dual_rotor_casing::vars::table::{Causality, LOG_CATEGORIES, Type, Variability};
+use dual_rotor_casing::vars::variables;
 use proptest::prelude::*;
 
 /// Cases per run unless PROPTEST_CASES says otherwise.
@@ -148,7 +148,7 @@ fn real() -> impl Strategy<Value = Real> {
 
 /// Value references: mostly parameters and inputs, also any variable, 0 and unknown ones.
 fn value_reference() -> impl Strategy<Value = u32> {
-    let vars = &interface().0;
+    let vars = variables();
     let n = vars.len() as u32;
     let settable: Vec<u32> = vars
         .iter()
@@ -297,7 +297,7 @@ struct Model {
 }
 
 fn spec(v: u32) -> Option<&'static dual_rotor_casing::vars::table::VarSpec> {
-    v.checked_sub(1).and_then(|i| interface().0.get(i as usize))
+    v.checked_sub(1).and_then(|i| variables().get(i as usize))
 }
 
 /// The sane value of a Real variable for a factor in [0.9, 1.1].
@@ -1089,8 +1089,7 @@ impl Runner {
         for k in 0..20 {
             prop_assert_eq!(f.step(k as f64 * 5e-4, 5e-4), Fmi2Status::Ok);
         }
-        let outputs: Vec<u32> = interface()
-            .0
+        let outputs: Vec<u32> = variables()
             .iter()
             .filter(|s| s.causality == Causality::Output && s.ty == Type::Real)
             .map(|s| s.vr)

@@ -14,7 +14,7 @@ use std::ffi::CString;
 use std::sync::OnceLock;
 
 use dual_rotor_casing::fmi2::ffi::*;
-use dual_rotor_casing::fmi2::instance::interface;
+use dual_rotor_casing::vars::variables;
 use dual_rotor_casing::fmi2::state;
 use dual_rotor_casing::fmi2::*;
 use dual_rotor_casing::vars::{GUID, Type};
@@ -24,7 +24,7 @@ use libfuzzer_sys::fuzz_target;
 fn reals() -> &'static (Vec<u32>, u32) {
     static R: OnceLock<(Vec<u32>, u32)> = OnceLock::new();
     R.get_or_init(|| {
-        let vars = &interface().0;
+        let vars = variables();
         let all = vars
             .iter()
             .filter(|s| s.ty == Type::Real)

@@ -1,135 +1,43 @@
-//! A safe FMU instance: the state machine, the variable values, the simulation, logging.
-//! The `extern "C"` layer ([`super`]) converts pointers and calls these methods.
+//! A safe FMU instance and its lifecycle: the state machine's state, the parameter store, the
+//! simulation, the logger. The `extern "C"` layer converts pointers and calls these methods;
+//! what a value means and when it may be set is [`crate::vars::params`]'s business.
 
-use std::ffi::CString;
-use std::path::{Path, PathBuf};
-
-use super::ffi::{Fmi2CallbackLogger, Fmi2ComponentEnvironment, Fmi2Status};
+use super::errors::{CallError, Failure, Now, Refused};
+use super::ffi::Fmi2Status;
 use super::fsm::{Api, Fsm, Outcome};
-use crate::model::geometry::{CasingModel, Geometry, TorsionBc};
-use crate::model::{Dof, Structure};
-use crate::sim::{self, MAX_RUB_STIFFNESS, MAX_SPEED, MIN_STEP, SimConfig, SimError, Simulation};
-use crate::vars::Value;
-use crate::vars::table::{
-    Axis, BEARINGS, CASING_NODES, Causality, Comp, DISCS, HP_NODES, LOG_CATEGORIES, LP_NODES, Part,
-    Rotor, Type, Var, VarSpec, Variability,
-};
-
-/// The variable table and the default geometry (see [`crate::vars::variables`]).
-pub fn interface() -> (&'static [VarSpec], &'static Geometry) {
-    (crate::vars::variables(), crate::vars::default_geometry())
-}
-
-/// Copied logger callback and the debug-logging settings.
-pub struct Logger {
-    pub callback: Fmi2CallbackLogger,
-    pub env: Fmi2ComponentEnvironment,
-    pub name: CString,
-    pub debug: bool,
-    pub categories: Vec<bool>,
-}
-
-impl Logger {
-    /// Whether a message of this status and category would be passed on. Errors and fatals
-    /// always go out; warnings and discards unless their category was switched off with
-    /// fmi2SetDebugLogging (they say why a call did not fully succeed); the rest only with
-    /// debug logging on and the category enabled.
-    pub fn enabled(&self, status: Fmi2Status, category: &str) -> bool {
-        let on = || {
-            LOG_CATEGORIES
-                .iter()
-                .position(|(c, _)| *c == category)
-                .is_some_and(|i| self.categories[i])
-        };
-        self.callback.is_some()
-            && (status >= Fmi2Status::Error
-                || (matches!(status, Fmi2Status::Warning | Fmi2Status::Discard) && on())
-                || (self.debug && on()))
-    }
-
-    /// Log `message` under `category` if [`Self::enabled`]. `#` is FMI's escape: written `##`.
-    pub fn log(&self, status: Fmi2Status, category: &str, message: &str) {
-        let Some(cb) = self.callback else { return };
-        if !self.enabled(status, category) {
-            return;
-        }
-        let text = message.replace('#', "##").replace('\0', " ");
-        let (Ok(msg), Ok(cat)) = (CString::new(text), CString::new(category)) else {
-            return;
-        };
-        // SAFETY: the importer gave us this callback and promised it stays valid for the
-        // instance's lifetime; "%s" consumes exactly the one string argument we pass.
-        unsafe {
-            cb(
-                self.env,
-                self.name.as_ptr(),
-                status as i32,
-                cat.as_ptr(),
-                c"%s".as_ptr(),
-                msg.as_ptr(),
-            );
-        }
-    }
-}
+use super::logger::Logger;
+use crate::sim::{self, SimError, Simulation};
+use crate::vars::access;
+use crate::vars::config::Resources;
+use crate::vars::params::{self, Params, Phase};
+use crate::vars::table::{DISCS, Fixed, Input, Tunable, Var};
+use crate::vars::{Value, spec_of};
 
 pub struct Instance {
     pub logger: Logger,
     /// Changed only by [`Self::transition`].
     fsm: Fsm,
-    pub values: Vec<Value>,
-    /// Whether the importer set each variable (explicit parameters override the geometry file).
-    pub explicit: Vec<bool>,
-    pub resources: Result<Option<PathBuf>, String>,
-    pub start_time: f64,
-    pub stop_time: Option<f64>,
-    pub time: f64,
-    pub last_successful_time: f64,
-    /// Rates of the inputs from fmi2SetRealInputDerivatives (speeds, then unbalances).
-    pub rates: [f64; 2 + DISCS],
-    pub sim: Option<Simulation>,
-    /// The simulation must be rebuilt from the values before it is used.
-    pub dirty: bool,
-}
-
-type R<T> = Result<T, (Fmi2Status, String)>;
-
-fn error<T>(msg: impl Into<String>) -> R<T> {
-    Err((Fmi2Status::Error, msg.into()))
-}
-
-fn start_value(s: &VarSpec) -> Value {
-    s.start.clone().unwrap_or_else(|| s.ty.zero())
-}
-
-fn rotor_structure(r: Rotor) -> Structure {
-    match r {
-        Rotor::Lp => Structure::Lp,
-        Rotor::Hp => Structure::Hp,
-    }
-}
-
-fn axis(a: Axis) -> usize {
-    match a {
-        Axis::X => 0,
-        Axis::Y => 1,
-    }
+    /// The values of the parameters and inputs; the simulation is built from them.
+    pub(super) params: Params,
+    resources: Resources,
+    pub(super) start_time: f64,
+    pub(super) stop_time: Option<f64>,
+    pub(super) time: f64,
+    pub(super) sim: Option<Simulation>,
+    /// The simulation must be rebuilt from the parameters before it is used.
+    pub(super) dirty: bool,
 }
 
 impl Instance {
-    pub fn new(logger: Logger, resources: Result<Option<PathBuf>, String>) -> Self {
-        let (vars, _) = interface();
-        let values = vars.iter().map(start_value).collect();
+    pub fn new(logger: Logger, resources: Resources) -> Self {
         Self {
             logger,
             fsm: Fsm::Instantiated,
-            values,
-            explicit: vec![false; vars.len()],
+            params: Params::new(),
             resources,
             start_time: 0.0,
             stop_time: None,
             time: 0.0,
-            last_successful_time: 0.0,
-            rates: [0.0; 2 + DISCS],
             sim: None,
             dirty: true,
         }
@@ -146,540 +54,136 @@ impl Instance {
         self.fsm = super::fsm::next(self.fsm, api, outcome);
     }
 
-    /// Reset to the state right after instantiation.
+    /// The time of the last completed communication step (or internal step, after a refused
+    /// one).
+    pub fn last_successful_time(&self) -> f64 {
+        self.time
+    }
+
+    /// Back to the values right after instantiation.
     pub fn reset(&mut self) {
-        let (vars, _) = interface();
-        self.values = vars.iter().map(start_value).collect();
-        self.explicit = vec![false; vars.len()];
+        self.params = Params::new();
         self.start_time = 0.0;
         self.stop_time = None;
         self.time = 0.0;
-        self.last_successful_time = 0.0;
-        self.rates = [0.0; 2 + DISCS];
         self.sim = None;
         self.dirty = true;
     }
 
-    fn spec(&self, vr: u32) -> R<&'static VarSpec> {
-        let (vars, _) = interface();
-        vr.checked_sub(1)
-            .and_then(|i| vars.get(i as usize))
-            .ok_or_else(|| {
-                (
-                    Fmi2Status::Error,
-                    format!("unknown value reference {vr} (valid: 1..={})", vars.len()),
-                )
-            })
-    }
-
-    fn real(&self, vr: u32) -> f64 {
-        match &self.values[vr as usize - 1] {
-            Value::Real(v) => *v,
-            _ => f64::NAN,
-        }
-    }
-
-    fn var_real(&self, var: Var) -> f64 {
-        let (vars, _) = interface();
-        let s = vars
-            .iter()
-            .find(|s| s.var == var)
-            .expect("every Var is in the table");
-        self.real(s.vr)
-    }
-
-    fn var_spec(var: Var) -> &'static VarSpec {
-        interface()
-            .0
-            .iter()
-            .find(|s| s.var == var)
-            .expect("every Var is in the table")
-    }
-
-    fn var_bool(&self, var: Var) -> bool {
-        matches!(
-            self.values[Self::var_spec(var).vr as usize - 1],
-            Value::Boolean(true)
-        )
-    }
-
-    fn var_int(&self, var: Var) -> i32 {
-        match self.values[Self::var_spec(var).vr as usize - 1] {
-            Value::Integer(v) => v,
-            _ => 0,
-        }
-    }
-
-    fn is_explicit(&self, var: Var) -> bool {
-        self.explicit[Self::var_spec(var).vr as usize - 1]
-    }
-
-    /// Validate a value for a variable; the message names the variable.
-    pub(super) fn validate(s: &VarSpec, v: &Value) -> R<()> {
-        let name = &s.name;
-        let bad = |why: &str| error(format!("`{name}` = {v}: {why}"));
-        match (s.var, v) {
-            (_, Value::Real(x)) if !x.is_finite() => bad("must be a finite number"),
-            (Var::Speed(Rotor::Lp), Value::Real(x)) if *x < 0.0 || *x > MAX_SPEED => bad(&format!(
-                "the LP speed defines +z: it must lie in [0, {MAX_SPEED}] rad/s ({:.0} rev/min)",
-                MAX_SPEED * 30.0 / std::f64::consts::PI
-            )),
-            (Var::Speed(Rotor::Hp), Value::Real(x)) if x.abs() > MAX_SPEED => bad(&format!(
-                "must lie in [-{MAX_SPEED}, {MAX_SPEED}] rad/s (+-{:.0} rev/min; negative: \
-                 counter-rotation)",
-                MAX_SPEED * 30.0 / std::f64::consts::PI
-            )),
-            (Var::Unbalance(_), Value::Real(x)) if *x < 0.0 || *x > 1.0 => {
-                bad("must lie in [0, 1] kg m (the direction is the unbalance phase)")
-            }
-            (Var::RubStiffness, Value::Real(x)) if !(0.0..=MAX_RUB_STIFFNESS).contains(x) => {
-                bad(&format!(
-                    "must lie in [0, {MAX_RUB_STIFFNESS:e}] N/m (rubbing contacts: about 1e6 to \
-                     1e9 N/m; the paper's Table 2: 8e6 N/m)"
-                ))
-            }
-            (Var::RubFriction, Value::Real(x)) if *x < 0.0 => bad("must be >= 0"),
-            (Var::RubClearance | Var::RubRegularisation, Value::Real(x)) if *x <= 0.0 => {
-                bad("must be > 0")
-            }
-            (Var::BearingStiffness(..), Value::Real(x)) if *x <= 0.0 => bad("must be > 0"),
-            (Var::BearingDamping(..) | Var::RayleighAlpha | Var::RayleighBeta, Value::Real(x))
-                if *x < 0.0 =>
-            {
-                bad("must be >= 0")
-            }
-            (Var::SolverStep, Value::Real(x)) if !(MIN_STEP..=1e-2).contains(x) => bad(&format!(
-                "must lie in [{MIN_STEP:e}, 0.01] s (default 1e-4 s)"
-            )),
-            (Var::SolverHhtAlpha, Value::Real(x)) if !(-1.0 / 3.0..=0.0).contains(x) => {
-                bad("must lie in [-1/3, 0]")
-            }
-            (Var::CasingModel | Var::TorsionBoundary, Value::Integer(x))
-                if !(1..=2).contains(x) =>
-            {
-                bad("must be 1 or 2 (see the enumeration)")
-            }
-            (Var::Geometry, Value::Str(x)) if x.is_empty() => bad("must name a geometry file"),
-            _ => Ok(()),
-        }
-    }
-
-    /// Which variables may be set now (FMI 2.0 section 4.2.4 and table 2.2.7).
-    fn settable(&self, s: &VarSpec) -> R<()> {
-        let ok = matches!(
-            (self.fsm, s.causality, s.variability),
-            (
-                Fsm::Instantiated | Fsm::InitializationMode,
-                Causality::Parameter | Causality::Input,
-                _
-            ) | (Fsm::StepComplete, Causality::Input, _)
-                | (
-                    Fsm::StepComplete,
-                    Causality::Parameter,
-                    Variability::Tunable
-                )
-        );
-        if ok {
-            Ok(())
-        } else if s.causality == Causality::Output {
-            error(format!("`{}` is an output and cannot be set", s.name))
-        } else {
-            error(format!(
-                "`{}` is a fixed parameter: it can be set only before fmi2ExitInitializationMode",
-                s.name
-            ))
-        }
-    }
-
-    /// Set one variable.
-    pub fn set(&mut self, vr: u32, v: Value) -> R<()> {
-        let s = self.spec(vr)?;
-        if !s.ty.accepts(&v) {
-            return error(format!(
-                "`{}` (value reference {vr}) is of type {:?}",
-                s.name, s.ty
-            ));
-        }
-        self.settable(s)?;
-        Self::validate(s, &v)?;
-        let i = vr as usize - 1;
-        self.values[i] = v.clone();
-        self.explicit[i] = true;
+    fn phase(&self) -> Phase {
         match self.fsm {
-            Fsm::StepComplete => self.apply_live(s.var, &v),
-            _ => {
-                self.dirty = true;
-                // A speed set with fmi2SetReal holds from now on: its derivative is dropped.
-                match s.var {
-                    Var::Speed(r) => self.rates[r as usize] = 0.0,
-                    Var::Unbalance(k) => self.rates[2 + k] = 0.0,
-                    _ => {}
-                }
-            }
+            Fsm::Instantiated | Fsm::InitializationMode => Phase::Configuring,
+            Fsm::StepComplete
+            | Fsm::StepFailed
+            | Fsm::StepCanceled
+            | Fsm::Terminated
+            | Fsm::Error
+            | Fsm::Fatal => Phase::Stepping,
+        }
+    }
+
+    /// Set one variable: in the store, and while stepping in the running simulation too.
+    pub fn set(&mut self, vr: u32, v: Value) -> Result<(), Failure> {
+        let s = params::spec(vr)?;
+        self.params.set(s, v.clone(), self.phase())?;
+        match (self.fsm, self.sim.as_mut()) {
+            (Fsm::StepComplete, Some(sim)) => access::apply(sim, self.time, s.var, &v),
+            _ => self.dirty = true,
         }
         Ok(())
     }
 
-    /// Apply an input or tunable parameter to the running simulation.
-    fn apply_live(&mut self, var: Var, v: &Value) {
-        let t = self.time;
-        let Some(sim) = self.sim.as_mut() else { return };
-        match (var, v) {
-            (Var::Speed(r), Value::Real(x)) => {
-                let mut speed = sim.inputs.speed;
-                let mut rate = sim.inputs.speed_rate;
-                // Re-base the other spool's ramp at the current time.
-                for k in 0..2 {
-                    speed[k] += rate[k] * (t - sim.inputs.t_set);
-                }
-                speed[r as usize] = *x;
-                rate[r as usize] = 0.0;
-                self.rates[r as usize] = 0.0;
-                sim.set_speeds(t, speed, rate);
-            }
-            (Var::Unbalance(k), Value::Real(x)) => {
-                self.rates[2 + k] = 0.0;
-                sim.set_unbalance(k, t, *x);
-            }
-            (Var::RubEnabled, Value::Boolean(b)) => sim.rub.enabled = *b && sim.model.rub.is_some(),
-            (Var::RubStiffness, Value::Real(x)) => sim.rub.law.stiffness = *x,
-            (Var::RubFriction, Value::Real(x)) => sim.rub.law.friction = *x,
-            (Var::RubClearance, Value::Real(x)) => sim.rub.law.clearance = *x,
-            (Var::RubOffset(a), Value::Real(x)) => sim.rub.law.offset[axis(a)] = *x,
-            (Var::RubRegularisation, Value::Real(x)) => sim.rub.law.regularisation = *x,
-            _ => {}
-        }
-        sim.mark_inputs_changed();
-    }
-
     /// fmi2SetRealInputDerivatives for one input (order 1 only).
-    pub fn set_input_derivative(&mut self, vr: u32, order: i32, value: f64) -> R<()> {
-        let s = self.spec(vr)?;
-        if s.causality != Causality::Input || s.ty != Type::Real {
-            return error(format!("`{}` is not a Real input", s.name));
-        }
-        if order != 1 {
-            return error(format!(
-                "derivative order {order} of `{}`: only order 1 is supported",
-                s.name
-            ));
-        }
-        if !value.is_finite() {
-            return error(format!(
-                "derivative of `{}` = {value}: must be finite",
-                s.name
-            ));
-        }
-        let slot = match s.var {
-            Var::Speed(r) => r as usize,
-            Var::Unbalance(k) => 2 + k,
-            _ => return error(format!("`{}` has no derivative", s.name)),
-        };
-        self.rates[slot] = value;
-        if self.fsm == Fsm::StepComplete
-            && let Some(sim) = self.sim.as_mut()
-        {
-            let t = self.time;
-            if slot < 2 {
-                let mut speed = sim.inputs.speed;
-                let mut rate = sim.inputs.speed_rate;
-                for k in 0..2 {
-                    speed[k] += rate[k] * (t - sim.inputs.t_set);
-                }
-                rate[slot] = value;
-                sim.set_speeds(t, speed, rate);
-            } else {
-                sim.set_unbalance_rate(slot - 2, t, value);
+    pub fn set_input_derivative(&mut self, vr: u32, order: i32, value: f64) -> Result<(), Failure> {
+        let s = params::spec(vr)?;
+        self.params.set_rate(s, order, value)?;
+        match (self.fsm, self.sim.as_mut(), s.var) {
+            (Fsm::StepComplete, Some(sim), Var::Input(input)) => {
+                access::apply_rate(sim, self.time, input, value)
             }
-        } else {
-            self.dirty = true;
+            _ => self.dirty = true,
         }
         Ok(())
     }
 
     /// Get one variable.
-    pub fn get(&mut self, vr: u32) -> R<Value> {
-        let s = self.spec(vr)?;
-        if s.causality != Causality::Output {
-            return Ok(self.values[vr as usize - 1].clone());
+    pub fn get(&mut self, vr: u32) -> Result<Value, Failure> {
+        let s = params::spec(vr)?;
+        match s.var {
+            Var::Input(_) | Var::Tunable(_) | Var::Fixed(_) => Ok(self.params.value(s.var).clone()),
+            Var::Output(o) => Ok(access::output(self.simulation()?, o)),
         }
-        self.ensure_sim()?;
-        let sim = self.sim.as_ref().expect("built by ensure_sim");
-        let node = |st: Structure, n: usize, c: Comp| match c {
-            Comp::Ux => sim.node_value(st, n, Dof::Ux, 0),
-            Comp::Uy => sim.node_value(st, n, Dof::Uy, 0),
-            Comp::Rz => sim.node_value(st, n, Dof::Rz, 0),
-            Comp::Ax => sim.node_value(st, n, Dof::Ux, 2),
-            Comp::Ay => sim.node_value(st, n, Dof::Uy, 2),
-        };
-        let rub = sim.rub_state();
-        let v = match s.var {
-            Var::Node(p, n, c) => {
-                let st = match p {
-                    Part::Lp => Structure::Lp,
-                    Part::Hp => Structure::Hp,
-                    Part::Casing => Structure::Casing,
-                };
-                node(st, n, c)
-            }
-            Var::Disc(k, c) => {
-                let d = &sim.model.discs[k];
-                node(d.structure, d.node, c)
-            }
-            Var::RubPenetration => rub.penetration,
-            Var::RubNormalForce => rub.normal_force,
-            Var::RubFrictionForce => rub.friction_force,
-            Var::RubDiscForce(a) => rub.force[axis(a)],
-            Var::RubContact => return Ok(Value::Boolean(rub.in_contact)),
-            Var::RubSlidingVelocity => rub.sliding_velocity,
-            Var::BearingForce(j, a) => {
-                let (_, g) = interface();
-                let name = &g.bearings[j].name;
-                sim.model
-                    .bearings
-                    .iter()
-                    .position(|b| &b.name == name)
-                    .map_or(0.0, |i| sim.bearing_force(i)[axis(a)])
-            }
-            Var::RubTorque(r) => sim.rub_torque(rotor_structure(r)),
-            Var::DriveTorque(r) => sim.drive_torque(rotor_structure(r)),
-            Var::Angle(r) => sim.state.phi[r as usize],
-            Var::VibrationEnergy => sim.energy(),
-            _ => return Ok(self.values[vr as usize - 1].clone()),
-        };
-        Ok(Value::Real(v))
     }
 
-    /// Build the simulation from the current values if anything changed.
-    pub fn ensure_sim(&mut self) -> R<()> {
+    /// The simulation, built from the parameters if anything changed.
+    pub fn simulation(&mut self) -> Result<&mut Simulation, Failure> {
         if self.dirty || self.sim.is_none() {
             let sim = self.build()?;
             self.sim = Some(sim);
             self.dirty = false;
         }
-        Ok(())
+        match self.sim.as_mut() {
+            Some(sim) => Ok(sim),
+            None => Err(Failure::Sim(SimError::BadState("no simulation".into()))),
+        }
     }
 
-    /// The geometry named by `model.geometry`, with explicitly set parameters applied.
-    fn geometry(&self) -> R<Geometry> {
-        let name = match &self.values[Self::var_spec(Var::Geometry).vr as usize - 1] {
-            Value::Str(s) => s.clone(),
-            _ => String::new(),
+    /// A new simulation from the parameters, at the start time.
+    pub(super) fn build(&self) -> Result<Simulation, Failure> {
+        let logger = &self.logger;
+        let mut warn = |f: crate::vars::config::Fallback| {
+            logger.log(Fmi2Status::Warning, "logStatusWarning", &f.to_string())
         };
-        // The default name needs no file: the same geometry is bundled in the binary.
-        let default =
-            matches!(&Self::var_spec(Var::Geometry).start, Some(Value::Str(d)) if *d == name);
-        let bundled = |why: String| {
-            self.logger.log(
-                Fmi2Status::Warning,
-                "logStatusWarning",
-                &format!("{why}; using the bundled default geometry"),
-            );
-            interface().1.clone()
-        };
-        let load = |file: &Path| {
-            Geometry::from_file(file).map_err(|e| {
-                (
-                    Fmi2Status::Error,
-                    format!("`model.geometry` = \"{name}\" ({}): {e}", file.display()),
-                )
-            })
-        };
-        let path = PathBuf::from(&name);
-        let mut g = if path.is_absolute() {
-            load(&path)?
-        } else {
-            match &self.resources {
-                Ok(Some(dir)) => {
-                    let file = dir.join(&path);
-                    if default && !file.is_file() {
-                        bundled(format!("{} does not exist", file.display()))
-                    } else {
-                        load(&file)?
-                    }
-                }
-                // Without resources (fmusim passes NULL) the bundled default serves.
-                Ok(None) if default => interface().1.clone(),
-                Ok(None) => {
-                    return error(format!(
-                        "`model.geometry` = \"{name}\" names a file in the FMU's resources/, but \
-                         the importer gave no resource location (fmuResourceLocation is NULL): \
-                         give the file's absolute path instead"
-                    ));
-                }
-                Err(e) if default => bundled(e.clone()),
-                Err(e) => {
-                    return error(format!(
-                        "`model.geometry` = \"{name}\" names a file in the FMU's resources/, but \
-                         {e}: give the file's absolute path instead"
-                    ));
-                }
-            }
-        };
-        // The interface is fixed: the geometry must have its sizes.
-        let counts = [
-            (Structure::Lp, LP_NODES),
-            (Structure::Hp, HP_NODES),
-            (Structure::Casing, CASING_NODES),
-        ];
-        for (s, n) in counts {
-            if g.node_count(s) != n {
-                return error(format!(
-                    "model.geometry `{name}`: {s} has {} nodes, the FMU's interface needs {n}",
-                    g.node_count(s)
-                ));
-            }
-        }
-        if g.discs.len() != DISCS || g.bearings.len() != BEARINGS || g.rub.is_none() {
-            return error(format!(
-                "model.geometry `{name}`: the FMU needs {DISCS} discs, {BEARINGS} bearings and a rub pair"
-            ));
-        }
-        for j in 0..BEARINGS {
-            for a in [Axis::X, Axis::Y] {
-                if self.is_explicit(Var::BearingStiffness(j, a)) {
-                    let v = self.var_real(Var::BearingStiffness(j, a));
-                    let b = &mut g.bearings[j];
-                    if a == Axis::X {
-                        b.kxx_N_per_m = v
-                    } else {
-                        b.kyy_N_per_m = v
-                    }
-                }
-                if self.is_explicit(Var::BearingDamping(j, a)) {
-                    let v = self.var_real(Var::BearingDamping(j, a));
-                    let b = &mut g.bearings[j];
-                    if a == Axis::X {
-                        b.cxx_N_s_per_m = v
-                    } else {
-                        b.cyy_N_s_per_m = v
-                    }
-                }
-            }
-        }
-        for k in 0..DISCS {
-            if self.is_explicit(Var::UnbalancePhase(k)) {
-                g.discs[k].unbalance_phase_rad = self.var_real(Var::UnbalancePhase(k));
-            }
-        }
-        if self.is_explicit(Var::RayleighAlpha) {
-            g.damping.rayleigh_alpha_per_s = self.var_real(Var::RayleighAlpha);
-        }
-        if self.is_explicit(Var::RayleighBeta) {
-            g.damping.rayleigh_beta_s = self.var_real(Var::RayleighBeta);
-        }
-        let rub = g.rub.as_mut().expect("checked above");
-        for (var, slot) in [
-            (Var::RubStiffness, &mut rub.stiffness_N_per_m),
-            (Var::RubFriction, &mut rub.friction_coefficient),
-            (Var::RubClearance, &mut rub.clearance_m),
-            (Var::RubOffset(Axis::X), &mut rub.casing_offset_x_m),
-            (Var::RubOffset(Axis::Y), &mut rub.casing_offset_y_m),
-            (
-                Var::RubRegularisation,
-                &mut rub.friction_regularisation_m_per_s,
-            ),
-        ] {
-            if self.is_explicit(var) {
-                *slot = self.var_real(var);
-            }
-        }
-        g.validate()
-            .map_err(|e| (Fmi2Status::Error, e.to_string()))?;
-        Ok(g)
+        Ok(self
+            .params
+            .build(&self.resources, self.start_time, &mut warn)?)
     }
 
-    pub(super) fn build(&self) -> R<Simulation> {
-        let g = self.geometry()?;
-        let mut cfg = SimConfig::new(g);
-        cfg.casing = if self.var_int(Var::CasingModel) == 2 {
-            CasingModel::PointMass
-        } else {
-            CasingModel::Beam
-        };
-        if self.is_explicit(Var::TorsionBoundary) {
-            cfg.torsion = if self.var_int(Var::TorsionBoundary) == 2 {
-                TorsionBc::FreeFree
-            } else {
-                TorsionBc::DriveClamped
-            };
-        }
-        cfg.step = self.var_real(Var::SolverStep);
-        cfg.hht_alpha = self.var_real(Var::SolverHhtAlpha);
-        cfg.start_steady = self.var_bool(Var::SolverStartSteady);
-        cfg.rub_enabled = self.var_bool(Var::RubEnabled);
-        let speed = [
-            self.var_real(Var::Speed(Rotor::Lp)),
-            self.var_real(Var::Speed(Rotor::Hp)),
-        ];
-        let unbalance: Vec<f64> = (0..DISCS)
-            .map(|k| self.var_real(Var::Unbalance(k)))
-            .collect();
-        let mut sim = Simulation::new(cfg, self.start_time, speed, Some(unbalance))
-            .map_err(|e| (Fmi2Status::Error, e.to_string()))?;
-        sim.set_speeds(self.start_time, speed, [self.rates[0], self.rates[1]]);
-        for k in 0..DISCS {
-            sim.set_unbalance_rate(k, self.start_time, self.rates[2 + k]);
-        }
-        Ok(sim)
-    }
-
-    pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> R<()> {
+    pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), Failure> {
         if !start.is_finite() {
-            return error(format!("startTime = {start} is not finite"));
+            return Err(CallError::StartTime { start }.into());
         }
         if let Some(s) = stop
             && !(s.is_finite() && s >= start)
         {
-            return error(format!(
-                "stopTime = {s} must be finite and not before startTime = {start}"
-            ));
+            return Err(CallError::StopTime { start, stop: s }.into());
         }
         self.start_time = start;
         self.stop_time = stop;
         self.time = start;
-        self.last_successful_time = start;
         self.dirty = true;
         Ok(())
     }
 
-    pub fn do_step(&mut self, tc: f64, h: f64) -> R<()> {
+    /// fmi2ExitInitializationMode: the simulation exists from now on.
+    pub fn exit_initialization(&mut self) -> Result<(), Failure> {
+        self.simulation().map(|_| ())
+    }
+
+    pub fn do_step(&mut self, tc: f64, h: f64) -> Result<(), Failure> {
         if !(h.is_finite() && h > 0.0) {
-            return error(format!(
-                "communicationStepSize = {h}: must be a finite number > 0"
-            ));
+            return Err(CallError::StepSize { h }.into());
         }
-        if !tc.is_finite() || (tc - self.time).abs() > 1e-9 * self.time.abs().max(1.0) {
-            return error(format!(
-                "currentCommunicationPoint = {tc} does not match the FMU's time {} (steps must be contiguous; \
-                 use fmi2SetFMUstate to go back)",
-                self.time
-            ));
+        let from = self.time;
+        if !tc.is_finite() || (tc - from).abs() > 1e-9 * from.abs().max(1.0) {
+            return Err(CallError::NotContiguous { tc, time: from }.into());
         }
-        let t1 = self.time + h;
+        let t1 = from + h;
         if let Some(stop) = self.stop_time
             && t1 > stop + 1e-9 * stop.abs().max(1.0)
         {
-            return error(format!(
-                "the step to t = {t1} s goes past stopTime = {stop} s"
-            ));
+            return Err(CallError::PastStop { t1, stop }.into());
         }
-        let from = self.time;
-        if from + h == from {
-            return error(format!(
-                "communicationStepSize = {h:e} s is below the resolution of the time t = {from:e} s"
-            ));
+        if t1 == from {
+            return Err(CallError::BelowResolution { h, t: from }.into());
         }
-        self.ensure_sim()?;
-        let sim = self.sim.as_mut().expect("built");
-        sim.substeps(h)
-            .map_err(|e| (Fmi2Status::Error, e.to_string()))?;
+        let sim = self.simulation()?;
+        sim.substeps(h).map_err(Failure::Sim)?;
         let was_in_contact = sim.rub_state().in_contact;
         match sim.advance(from, h) {
             Ok(()) => {
-                self.time = from + h;
-                self.last_successful_time = self.time;
                 let now = sim.rub_state().in_contact;
+                self.time = t1;
                 if now != was_in_contact && self.logger.enabled(Fmi2Status::Ok, "logEvents") {
                     let what = if now {
                         "contact onset"
@@ -689,67 +193,38 @@ impl Instance {
                     self.logger.log(
                         Fmi2Status::Ok,
                         "logEvents",
-                        &format!("{what} by t = {} s", sim::time(self.time)),
+                        &format!("{what} by t = {} s", sim::time(t1)),
                     );
                 }
                 Ok(())
             }
-            Err(e) => {
-                self.last_successful_time = sim.time();
-                self.time = sim.time();
-                Err((
-                    Fmi2Status::Discard,
-                    format!(
-                        "step from t = {} s by {} s refused at t = {} s (the state stays \
-                         there: fmi2GetRealStatus(fmi2LastSuccessfulTime)): {e}{}; restore an FMU \
-                         state saved before to go on",
-                        sim::time(from),
-                        sim::time(h),
-                        sim::time(self.last_successful_time),
-                        self.hint(&e)
-                    ),
-                ))
+            Err(error) => {
+                let at = sim.time();
+                self.time = at;
+                Err(Failure::Refused(Box::new(Refused {
+                    from,
+                    h,
+                    at,
+                    error,
+                    now: self.now(),
+                })))
             }
         }
     }
 
-    /// The current values behind a refused step, so that the message says what to change.
-    fn hint(&self, e: &SimError) -> String {
-        let largest_unbalance = || {
-            (0..DISCS)
-                .map(|k| (k, self.var_real(Var::Unbalance(k))))
-                .fold((0, f64::NEG_INFINITY), |m, x| if x.1 > m.1 { x } else { m })
-        };
-        let speeds = format!(
-            "`lp.speed` = {} rad/s, `hp.speed` = {} rad/s",
-            Value::Real(self.var_real(Var::Speed(Rotor::Lp))),
-            Value::Real(self.var_real(Var::Speed(Rotor::Hp)))
-        );
-        let (k, u) = largest_unbalance();
-        let unbalance = format!(
-            "largest unbalance `{}` = {} kg m (the paper's Table 2: 1.56e-4 kg m)",
-            Self::var_spec(Var::Unbalance(k)).name,
-            Value::Real(u)
-        );
-        let step = format!(
-            "`solver.step` = {} s",
-            Value::Real(self.var_real(Var::SolverStep))
-        );
-        match e {
-            SimError::Diverged { .. } | SimError::Penetration { .. } => {
-                format!(" (now {speeds}, {unbalance}, {step})")
-            }
-            SimError::NewtonDiverged { .. } => format!(
-                " (now `rub.stiffness` = {} N/m, {step})",
-                Value::Real(self.var_real(Var::RubStiffness))
-            ),
-            SimError::Config { name, .. } if name.ends_with("speed") => format!(
-                " (the ramp from fmi2SetRealInputDerivatives, {} and {} rad/s^2, leaves the \
-                 speed range: lower the rates or shorten the ramp)",
-                Value::Real(self.rates[0]),
-                Value::Real(self.rates[1])
-            ),
-            _ => String::new(),
+    /// The values behind a refused step.
+    fn now(&self) -> Now {
+        let p = &self.params;
+        let (k, u) = (0..DISCS)
+            .map(|k| (k, p.real(Var::Input(Input::Unbalance(k)))))
+            .fold((0, f64::NEG_INFINITY), |m, x| if x.1 > m.1 { x } else { m });
+        let name = spec_of(Var::Input(Input::Unbalance(k))).map_or("", |s| s.name.as_str());
+        Now {
+            speeds: p.speeds(),
+            speed_rates: p.speed_rates(),
+            largest_unbalance: (name.to_string(), u),
+            step: p.real(Var::Fixed(Fixed::SolverStep)),
+            rub_stiffness: p.real(Var::Tunable(Tunable::RubStiffness)),
         }
     }
 }

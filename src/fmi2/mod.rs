@@ -8,9 +8,11 @@
 
 #![allow(non_snake_case)]
 
+pub mod errors;
 pub mod ffi;
 pub mod fsm;
 pub mod instance;
+pub mod logger;
 mod persist;
 pub mod state;
 pub mod uri;
@@ -18,9 +20,12 @@ pub mod uri;
 use std::ffi::{CStr, CString, c_char, c_int, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
+use crate::vars::config::Resources;
+use errors::{CallError, Failure, Rejected, Unsupported, null};
 use ffi::*;
 use fsm::{Api, Outcome};
-use instance::{Instance, Logger, interface};
+use instance::Instance;
+use logger::Logger;
 
 use crate::vars::table::LOG_CATEGORIES;
 use crate::vars::{GUID, Value};
@@ -37,19 +42,11 @@ struct Handle {
     strings: Vec<CString>,
 }
 
-fn category_of(status: Fmi2Status) -> &'static str {
-    match status {
-        Fmi2Status::Discard => "logStatusDiscard",
-        Fmi2Status::Warning => "logStatusWarning",
-        _ => "logStatusError",
-    }
-}
-
 /// Run `f` on the instance behind `c` inside the panic boundary, after the state check for
 /// `api`. Errors are logged; the state machine moves on by how the call ended.
 unsafe fn with<F>(c: Fmi2Component, name: &str, api: Api, f: F) -> Fmi2Status
 where
-    F: FnOnce(&mut Handle) -> Result<Outcome, (Fmi2Status, String)>,
+    F: FnOnce(&mut Handle) -> Result<Outcome, Failure>,
 {
     let r = catch_unwind(AssertUnwindSafe(|| {
         if c.is_null() {
@@ -62,22 +59,20 @@ where
             return Fmi2Status::Error;
         }
         if let Err(e) = fsm::check(h.inst.fsm(), api) {
-            let status = if e.state == fsm::Fsm::Fatal {
-                Fmi2Status::Fatal
-            } else {
-                Fmi2Status::Error
-            };
+            let e = Failure::WrongState(e);
+            let status = e.status();
             h.inst
                 .logger
-                .log(status, category_of(status), &format!("{name}: {e}"));
+                .log(status, e.category(), &format!("{name}: {e}"));
             return status;
         }
         let (status, outcome) = match f(h) {
             Ok(outcome) => (Fmi2Status::Ok, outcome),
-            Err((status, msg)) => {
+            Err(e) => {
+                let status = e.status();
                 h.inst
                     .logger
-                    .log(status, category_of(status), &format!("{name}: {msg}"));
+                    .log(status, e.category(), &format!("{name}: {e}"));
                 let outcome = match status {
                     Fmi2Status::Discard => Outcome::Discard,
                     Fmi2Status::Error => Outcome::Error,
@@ -139,10 +134,6 @@ unsafe fn string(p: *const c_char) -> Option<String> {
     }
     // SAFETY: the importer passes a NUL-terminated string.
     Some(unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
-}
-
-fn null(what: &str) -> (Fmi2Status, String) {
-    (Fmi2Status::Error, format!("{what} is NULL"))
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -213,18 +204,21 @@ pub unsafe extern "C" fn fmi2Instantiate(
             ));
         }
         let resources = match unsafe { string(resource_location) } {
-            None => Ok(None),
-            Some(u) if u.is_empty() => Ok(None),
-            Some(u) => uri::resource_dir(&u).map(Some),
+            None => Resources::None,
+            Some(u) if u.is_empty() => Resources::None,
+            Some(u) => match uri::resource_dir(&u) {
+                Ok(dir) => Resources::Dir(dir),
+                Err(e) => Resources::Unusable(e),
+            },
         };
-        if let Err(e) = &resources {
+        if let Resources::Unusable(e) = &resources {
             logger.log(
                 Fmi2Status::Warning,
                 "logStatusWarning",
                 &format!("fmi2Instantiate: {e}"),
             );
         }
-        let _ = interface();
+        let _ = crate::vars::variables();
         let h = Box::new(Handle {
             magic: HANDLE_MAGIC,
             inst: Instance::new(logger, resources),
@@ -272,13 +266,11 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
             for p in cats {
                 let s = string(*p).ok_or_else(|| null("a category"))?;
                 if !LOG_CATEGORIES.iter().any(|(c, _)| *c == s) {
-                    return Err((
-                        Fmi2Status::Error,
-                        format!(
-                            "unknown log category `{s}` (known: {:?})",
-                            LOG_CATEGORIES.iter().map(|c| c.0).collect::<Vec<_>>()
-                        ),
-                    ));
+                    return Err(CallError::UnknownCategory {
+                        name: s,
+                        known: LOG_CATEGORIES.iter().map(|c| c.0).collect(),
+                    }
+                    .into());
                 }
                 names.push(s);
             }
@@ -345,7 +337,7 @@ pub unsafe extern "C" fn fmi2ExitInitializationMode(c: Fmi2Component) -> Fmi2Sta
             "fmi2ExitInitializationMode",
             Api::ExitInitializationMode,
             |h| {
-                h.inst.ensure_sim()?;
+                h.inst.exit_initialization()?;
                 Ok(Outcome::Ok)
             },
         )
@@ -381,7 +373,7 @@ unsafe fn get_values<T>(
     n: usize,
     out: *mut T,
     conv: impl Fn(Value) -> Option<T>,
-    want: &str,
+    want: &'static str,
 ) -> Fmi2Status {
     unsafe {
         with(c, name, Api::Get, |h| {
@@ -389,12 +381,7 @@ unsafe fn get_values<T>(
             let out = slice_mut(out, n).ok_or_else(|| null("value"))?;
             for (v, o) in vrs.iter().zip(out.iter_mut()) {
                 let value = h.inst.get(*v)?;
-                *o = conv(value).ok_or_else(|| {
-                    (
-                        Fmi2Status::Error,
-                        format!("value reference {v} is not of type {want}"),
-                    )
-                })?;
+                *o = conv(value).ok_or(CallError::NotOfType { vr: *v, ty: want })?;
             }
             Ok(Outcome::Ok)
         })
@@ -526,10 +513,11 @@ pub unsafe extern "C" fn fmi2GetString(
                         .strings
                         .push(CString::new(s.replace('\0', " ")).unwrap_or_default()),
                     _ => {
-                        return Err((
-                            Fmi2Status::Error,
-                            format!("value reference {v} is not of type String"),
-                        ));
+                        return Err(CallError::NotOfType {
+                            vr: *v,
+                            ty: "String",
+                        }
+                        .into());
                     }
                 }
             }
@@ -604,10 +592,6 @@ pub unsafe extern "C" fn fmi2SetString(
 // ---------------------------------------------------------------------------------------------
 // FMU state.
 
-fn state_error(e: state::StateError) -> (Fmi2Status, String) {
-    (Fmi2Status::Error, e.to_string())
-}
-
 /// # Safety
 /// FMI 2.0 pointer rules.
 #[unsafe(no_mangle)]
@@ -621,7 +605,7 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: Fmi2Component, state: *mut Fmi2FmuSt
             if (*state).is_null() {
                 *state = h.states.add(bytes);
             } else {
-                h.states.replace(*state, bytes).map_err(state_error)?;
+                h.states.replace(*state, bytes)?;
             }
             Ok(Outcome::Ok)
         })
@@ -634,9 +618,9 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: Fmi2Component, state: *mut Fmi2FmuSt
 pub unsafe extern "C" fn fmi2SetFMUstate(c: Fmi2Component, state: Fmi2FmuState) -> Fmi2Status {
     unsafe {
         with(c, "fmi2SetFMUstate", Api::SetFmuState, |h| {
-            let bytes = h.states.get(state).map_err(state_error)?;
-            let saved = state::decode(bytes)
-                .map_err(|e| (Fmi2Status::Error, format!("FMU state rejected: {e}")))?;
+            let bytes = h.states.get(state)?;
+            let saved =
+                state::decode(bytes).map_err(|e| Failure::Rejected(Rejected::Contents(e)))?;
             h.inst.restore(saved).map(Outcome::Restored)
         })
     }
@@ -654,7 +638,7 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
             if state.is_null() || (*state).is_null() {
                 return Ok(Outcome::Ok);
             }
-            h.states.free(*state).map_err(state_error)?;
+            h.states.free(*state)?;
             *state = std::ptr::null_mut();
             Ok(Outcome::Ok)
         })
@@ -675,7 +659,7 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
             "fmi2SerializedFMUstateSize",
             Api::SerializeFmuState,
             |h| {
-                let data = h.states.get(state).map_err(state_error)?;
+                let data = h.states.get(state)?;
                 if size.is_null() {
                     return Err(null("size"));
                 }
@@ -697,12 +681,13 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
 ) -> Fmi2Status {
     unsafe {
         with(c, "fmi2SerializeFMUstate", Api::SerializeFmuState, |h| {
-            let data = h.states.get(state).map_err(state_error)?;
+            let data = h.states.get(state)?;
             if size < data.len() {
-                return Err((
-                    Fmi2Status::Error,
-                    format!("buffer of {size} bytes, the state needs {}", data.len()),
-                ));
+                return Err(CallError::BufferTooSmall {
+                    size,
+                    needs: data.len(),
+                }
+                .into());
             }
             let out =
                 slice_mut(bytes as *mut u8, data.len()).ok_or_else(|| null("serializedState"))?;
@@ -732,12 +717,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
                 }
                 let data =
                     slice(bytes as *const u8, size).ok_or_else(|| null("serializedState"))?;
-                state::decode(data).map_err(|e| {
-                    (
-                        Fmi2Status::Error,
-                        format!("serialized FMU state rejected: {e}"),
-                    )
-                })?;
+                state::decode(data).map_err(|e| Failure::Rejected(Rejected::Bytes(e)))?;
                 *state = h.states.add(data.to_vec());
                 Ok(Outcome::Ok)
             },
@@ -762,9 +742,7 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
             c,
             "fmi2GetDirectionalDerivative",
             Api::DirectionalDerivative,
-            |_| {
-                Err((Fmi2Status::Error, "directional derivatives are not provided (providesDirectionalDerivative=false)".into()))
-            },
+            |_| Err(CallError::Unsupported(Unsupported::DirectionalDerivative).into()),
         )
     }
 }
@@ -815,12 +793,7 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
             c,
             "fmi2GetRealOutputDerivatives",
             Api::GetOutputDerivatives,
-            |_| {
-                Err((
-                    Fmi2Status::Error,
-                    "output derivatives are not provided (maxOutputDerivativeOrder=0)".into(),
-                ))
-            },
+            |_| Err(CallError::Unsupported(Unsupported::OutputDerivatives).into()),
         )
     }
 }
@@ -849,10 +822,7 @@ pub unsafe extern "C" fn fmi2DoStep(
 pub unsafe extern "C" fn fmi2CancelStep(c: Fmi2Component) -> Fmi2Status {
     unsafe {
         with(c, "fmi2CancelStep", Api::CancelStep, |_| {
-            Err((
-                Fmi2Status::Error,
-                "fmi2DoStep never returns fmi2Pending here, so there is no step to cancel".into(),
-            ))
+            Err(CallError::Unsupported(Unsupported::CancelStep).into())
         })
     }
 }
@@ -861,7 +831,7 @@ unsafe fn status_out<T>(
     c: Fmi2Component,
     name: &str,
     out: *mut T,
-    f: impl FnOnce(&Instance) -> Result<T, (Fmi2Status, String)>,
+    f: impl FnOnce(&Instance) -> Result<T, Failure>,
 ) -> Fmi2Status {
     unsafe {
         with(c, name, Api::GetStatus, |h| {
@@ -874,11 +844,8 @@ unsafe fn status_out<T>(
     }
 }
 
-fn no_status<T>(kind: c_int) -> Result<T, (Fmi2Status, String)> {
-    Err((
-        Fmi2Status::Discard,
-        format!("status kind {kind} is not available for this type (no asynchronous steps)"),
-    ))
+fn no_status<T>(kind: c_int) -> Result<T, Failure> {
+    Err(CallError::StatusKind { kind }.into())
 }
 
 /// # Safety
@@ -903,7 +870,7 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
     unsafe {
         status_out(c, "fmi2GetRealStatus", value, |i| {
             if kind == FMI2_LAST_SUCCESSFUL_TIME {
-                Ok(i.last_successful_time)
+                Ok(i.last_successful_time())
             } else {
                 no_status(kind)
             }

@@ -69,6 +69,8 @@ pub enum StateError {
     NotFinite {
         what: &'static str,
     },
+    /// A state saved in the error or fatal state.
+    SavedInError,
     /// A NULL `fmi2FMUstate`.
     Null,
     /// A pointer that is not a live state of this instance.
@@ -102,6 +104,7 @@ impl fmt::Display for StateError {
             StateError::SimulationFlag { flag } => write!(f, "bad simulation flag {flag}"),
             StateError::StrayBytes { count } => write!(f, "{count} stray bytes after the state"),
             StateError::NotFinite { what } => write!(f, "the {what} is not finite"),
+            StateError::SavedInError => write!(f, "it was saved in an error state"),
             StateError::Null => write!(f, "FMUstate is NULL"),
             StateError::Unknown => {
                 write!(f, "FMUstate was not made by this instance or was freed")

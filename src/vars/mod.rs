@@ -3,6 +3,9 @@
 pub use crate::model::geometry;
 pub use crate::sim::limits;
 
+pub mod access;
+pub mod config;
+pub mod params;
 pub mod table;
 pub mod value;
 
@@ -35,6 +38,19 @@ pub fn variables() -> &'static [VarSpec] {
 /// The variable of that name, the one lookup by name (tests, examples, tools).
 pub fn by_name(name: &str) -> Option<&'static VarSpec> {
     variables().iter().find(|s| s.name == name)
+}
+
+/// The variable with this value reference.
+pub fn by_vr(vr: u32) -> Option<&'static VarSpec> {
+    let vars = variables();
+    vr.checked_sub(1)
+        .and_then(|i| vars.get(i as usize))
+        .filter(|s| s.vr == vr)
+}
+
+/// The table entry of a variable (`None` for a `Var` beyond the interface's sizes).
+pub fn spec_of(var: Var) -> Option<&'static VarSpec> {
+    variables().iter().find(|s| s.var == var)
 }
 
 /// The default geometry bundled in the binary (`data/default-geometry.json`).

@@ -128,20 +128,37 @@ pub enum Axis {
     Y,
 }
 
-/// What a variable means: the key of the get/set dispatch. Indices are 0-based.
+/// What a variable means: the key of the get/set dispatch, grouped the way the FMU treats
+/// variables (an input, a tunable or a fixed parameter, an output). Indices are 0-based.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Var {
-    // Inputs.
+    Input(Input),
+    Tunable(Tunable),
+    Fixed(Fixed),
+    Output(Output),
+}
+
+/// The inputs: continuous, with derivatives from fmi2SetRealInputDerivatives.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Input {
     Speed(Rotor),
     Unbalance(usize),
-    // Tunable parameters.
+}
+
+/// The tunable parameters: the rub law, settable between communication steps.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Tunable {
     RubEnabled,
     RubStiffness,
     RubFriction,
     RubClearance,
     RubOffset(Axis),
     RubRegularisation,
-    // Fixed parameters.
+}
+
+/// The fixed parameters: settable only before initialization.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Fixed {
     UnbalancePhase(usize),
     BearingStiffness(usize, Axis),
     BearingDamping(usize, Axis),
@@ -153,7 +170,11 @@ pub enum Var {
     CasingModel,
     TorsionBoundary,
     Geometry,
-    // Outputs.
+}
+
+/// The outputs, computed from the simulation's state.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Output {
     Node(Part, usize, Comp),
     Disc(usize, Comp),
     RubPenetration,
@@ -172,6 +193,8 @@ pub enum Var {
 #[derive(Debug, Clone, PartialEq)]
 pub struct VarSpec {
     pub name: String,
+    /// Position in the table (and in `<ModelVariables>`), from 0.
+    pub index: usize,
     /// Value reference (1-based position in the table).
     pub vr: u32,
     pub var: Var,
@@ -247,9 +270,11 @@ impl Builder {
         display_unit: Option<&'static str>,
         description: String,
     ) {
-        let vr = self.vars.len() as u32 + 1;
+        let index = self.vars.len();
+        let vr = index as u32 + 1;
         self.vars.push(VarSpec {
             name,
+            index,
             vr,
             var,
             ty,
@@ -339,7 +364,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
     ] {
         b.push(
             name.into(),
-            Var::Speed(rotor),
+            Var::Input(Input::Speed(rotor)),
             Type::Real,
             Causality::Input,
             Variability::Continuous,
@@ -353,7 +378,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
         let start = g.discs.get(k).map_or(0.0, |d| d.unbalance_kg_m);
         b.push(
             format!("disc[{}].unbalance", k + 1),
-            Var::Unbalance(k),
+            Var::Input(Input::Unbalance(k)),
             Type::Real,
             Causality::Input,
             Variability::Continuous,
@@ -371,7 +396,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
     // Tunable rub parameters.
     b.push(
         "rub.enabled".into(),
-        Var::RubEnabled,
+        Var::Tunable(Tunable::RubEnabled),
         Type::Boolean,
         Causality::Parameter,
         Variability::Tunable,
@@ -382,7 +407,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
     );
     b.param(
         "rub.stiffness",
-        Var::RubStiffness,
+        Var::Tunable(Tunable::RubStiffness),
         true,
         r(|x| x.stiffness_N_per_m, 8e6),
         Some("N/m"),
@@ -391,7 +416,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
     );
     b.param(
         "rub.friction",
-        Var::RubFriction,
+        Var::Tunable(Tunable::RubFriction),
         true,
         r(|x| x.friction_coefficient, 0.3),
         None,
@@ -400,7 +425,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
     );
     b.param(
         "rub.clearance",
-        Var::RubClearance,
+        Var::Tunable(Tunable::RubClearance),
         true,
         r(|x| x.clearance_m, 1e-4),
         Some("m"),
@@ -409,7 +434,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
     );
     b.param(
         "rub.casing_offset_x",
-        Var::RubOffset(Axis::X),
+        Var::Tunable(Tunable::RubOffset(Axis::X)),
         true,
         r(|x| x.casing_offset_x_m, 8e-5),
         Some("m"),
@@ -418,7 +443,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
     );
     b.param(
         "rub.casing_offset_y",
-        Var::RubOffset(Axis::Y),
+        Var::Tunable(Tunable::RubOffset(Axis::Y)),
         true,
         r(|x| x.casing_offset_y_m, 0.0),
         Some("m"),
@@ -427,7 +452,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
     );
     b.param(
         "rub.friction_regularisation",
-        Var::RubRegularisation,
+        Var::Tunable(Tunable::RubRegularisation),
         true,
         r(|x| x.friction_regularisation_m_per_s, 0.01),
         Some("m/s"),
@@ -440,7 +465,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
         let start = g.discs.get(k).map_or(0.0, |d| d.unbalance_phase_rad);
         b.param(
             &format!("disc[{}].unbalance_phase", k + 1),
-            Var::UnbalancePhase(k),
+            Var::Fixed(Fixed::UnbalancePhase(k)),
             false,
             start,
             Some("rad"),
@@ -464,7 +489,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
             });
             b.param(
                 &format!("bearing[{}].k{}{}", j + 1, axis_name(a), axis_name(a)),
-                Var::BearingStiffness(j, a),
+                Var::Fixed(Fixed::BearingStiffness(j, a)),
                 false,
                 k,
                 Some("N/m"),
@@ -486,7 +511,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
             });
             b.param(
                 &format!("bearing[{}].c{}{}", j + 1, axis_name(a), axis_name(a)),
-                Var::BearingDamping(j, a),
+                Var::Fixed(Fixed::BearingDamping(j, a)),
                 false,
                 c,
                 Some("N.s/m"),
@@ -497,7 +522,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
     }
     b.param(
         "damping.alpha",
-        Var::RayleighAlpha,
+        Var::Fixed(Fixed::RayleighAlpha),
         false,
         g.damping.rayleigh_alpha_per_s,
         Some("1/s"),
@@ -506,7 +531,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
     );
     b.param(
         "damping.beta",
-        Var::RayleighBeta,
+        Var::Fixed(Fixed::RayleighBeta),
         false,
         g.damping.rayleigh_beta_s,
         Some("s"),
@@ -515,7 +540,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
     );
     b.param(
         "solver.step",
-        Var::SolverStep,
+        Var::Fixed(Fixed::SolverStep),
         false,
         crate_default_step(),
         Some("s"),
@@ -524,7 +549,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
     );
     b.param(
         "solver.hht_alpha",
-        Var::SolverHhtAlpha,
+        Var::Fixed(Fixed::SolverHhtAlpha),
         false,
         0.0,
         None,
@@ -533,7 +558,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
     );
     b.push(
         "solver.start_steady".into(),
-        Var::SolverStartSteady,
+        Var::Fixed(Fixed::SolverStartSteady),
         Type::Boolean,
         Causality::Parameter,
         Variability::Fixed,
@@ -544,7 +569,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
     );
     b.push(
         "casing.model".into(),
-        Var::CasingModel,
+        Var::Fixed(Fixed::CasingModel),
         Type::Enumeration("CasingModel"),
         Causality::Parameter,
         Variability::Fixed,
@@ -555,7 +580,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
     );
     b.push(
         "torsion.boundary".into(),
-        Var::TorsionBoundary,
+        Var::Fixed(Fixed::TorsionBoundary),
         Type::Enumeration("TorsionBoundary"),
         Causality::Parameter,
         Variability::Fixed,
@@ -572,7 +597,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
     );
     b.push(
         "model.geometry".into(),
-        Var::Geometry,
+        Var::Fixed(Fixed::Geometry),
         Type::String,
         Causality::Parameter,
         Variability::Fixed,
@@ -598,7 +623,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
             ] {
                 b.out(
                     format!("{prefix}.node[{}].{s}", i + 1),
-                    Var::Node(part, i, c),
+                    Var::Output(Output::Node(part, i, c)),
                     Some(unit),
                     du,
                     format!("{what} of {prefix} node {}", i + 1),
@@ -615,7 +640,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
         ] {
             b.out(
                 format!("casing.node[{}].{s}", i + 1),
-                Var::Node(Part::Casing, i, c),
+                Var::Output(Output::Node(Part::Casing, i, c)),
                 Some(unit),
                 du,
                 format!("casing node {} {what}", i + 1),
@@ -630,7 +655,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
         ] {
             b.out(
                 format!("disc[{}].{s}", k + 1),
-                Var::Disc(k, c),
+                Var::Output(Output::Disc(k, c)),
                 Some(unit),
                 du,
                 format!("disc {} {s}", k + 1),
@@ -639,42 +664,42 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
     }
     b.out(
         "rub.penetration".into(),
-        Var::RubPenetration,
+        Var::Output(Output::RubPenetration),
         Some("m"),
         Some("um"),
         "penetration delta = xi - e - c (0 out of contact)".into(),
     );
     b.out(
         "rub.normal_force".into(),
-        Var::RubNormalForce,
+        Var::Output(Output::RubNormalForce),
         Some("N"),
         None,
         "normal rub force F_N = k_r delta".into(),
     );
     b.out(
         "rub.friction_force".into(),
-        Var::RubFrictionForce,
+        Var::Output(Output::RubFrictionForce),
         Some("N"),
         None,
         "friction force F_T = mu F_N s(v_s), signed like the sliding velocity".into(),
     );
     b.out(
         "rub.disc_fx".into(),
-        Var::RubDiscForce(Axis::X),
+        Var::Output(Output::RubDiscForce(Axis::X)),
         Some("N"),
         None,
         "rub force on disc 1, x".into(),
     );
     b.out(
         "rub.disc_fy".into(),
-        Var::RubDiscForce(Axis::Y),
+        Var::Output(Output::RubDiscForce(Axis::Y)),
         Some("N"),
         None,
         "rub force on disc 1, y".into(),
     );
     b.push(
         "rub.contact".into(),
-        Var::RubContact,
+        Var::Output(Output::RubContact),
         Type::Boolean,
         Causality::Output,
         Variability::Discrete,
@@ -685,7 +710,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
     );
     b.out(
         "rub.sliding_velocity".into(),
-        Var::RubSlidingVelocity,
+        Var::Output(Output::RubSlidingVelocity),
         Some("m/s"),
         None,
         "sliding velocity of the disc rim on the casing".into(),
@@ -694,7 +719,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
         for a in [Axis::X, Axis::Y] {
             b.out(
                 format!("bearing[{}].f{}", j + 1, axis_name(a)),
-                Var::BearingForce(j, a),
+                Var::Output(Output::BearingForce(j, a)),
                 Some("N"),
                 None,
                 format!(
@@ -708,7 +733,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
     for (rotor, p) in [(Rotor::Lp, "lp"), (Rotor::Hp, "hp")] {
         b.out(
             format!("{p}.rub_torque"),
-            Var::RubTorque(rotor),
+            Var::Output(Output::RubTorque(rotor)),
             Some("N.m"),
             None,
             format!("rub torque about +z on the {p} rotor (negative opposes positive spin)"),
@@ -717,7 +742,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
     for (rotor, p) in [(Rotor::Lp, "lp"), (Rotor::Hp, "hp")] {
         b.out(
             format!("{p}.drive_torque"),
-            Var::DriveTorque(rotor),
+            Var::Output(Output::DriveTorque(rotor)),
             Some("N.m"),
             None,
             format!("reaction torque of the {p} drive clamp about +z (0 for free-free torsion)"),
@@ -726,7 +751,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
     for (rotor, p) in [(Rotor::Lp, "lp"), (Rotor::Hp, "hp")] {
         b.out(
             format!("{p}.angle"),
-            Var::Angle(rotor),
+            Var::Output(Output::Angle(rotor)),
             Some("rad"),
             None,
             format!("{p} spool angle, the integral of its speed"),
@@ -734,7 +759,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
     }
     b.out(
         "model.vibration_energy".into(),
-        Var::VibrationEnergy,
+        Var::Output(Output::VibrationEnergy),
         Some("J"),
         None,
         "kinetic plus strain energy of the vibration, v^T M v / 2 + u^T K u / 2".into(),

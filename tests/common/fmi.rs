@@ -6,9 +6,9 @@ use std::ffi::{CStr, CString, c_char, c_int, c_void};
 use std::sync::Mutex;
 
 use dual_rotor_casing::fmi2::ffi::*;
-use dual_rotor_casing::fmi2::instance::interface;
 use dual_rotor_casing::fmi2::*;
 use dual_rotor_casing::vars::GUID;
+use dual_rotor_casing::vars::variables;
 
 /// One message received through the logger callback.
 #[derive(Debug, Clone, PartialEq)]
@@ -80,8 +80,7 @@ pub fn callbacks(log: *const Log) -> Fmi2CallbackFunctions {
 
 /// The value reference of a variable.
 pub fn vr(name: &str) -> u32 {
-    interface()
-        .0
+    variables()
         .iter()
         .find(|s| s.name == name)
         .unwrap_or_else(|| panic!("no variable {name}"))
@@ -91,8 +90,7 @@ pub fn vr(name: &str) -> u32 {
 /// The names of every Real output, in table order.
 pub fn output_names() -> Vec<String> {
     use dual_rotor_casing::vars::{Causality, Type};
-    interface()
-        .0
+    variables()
         .iter()
         .filter(|s| s.causality == Causality::Output && s.ty == Type::Real)
         .map(|s| s.name.clone())

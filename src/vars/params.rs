@@ -1,0 +1,597 @@
+//! The values of the FMU's parameters and inputs as the importer sets them, with what each
+//! accepts and when it may be set: the store the simulation is built from ([`super::config`]).
+//! No FFI here: errors are [`ParamError`]s, which the FMI layer turns into a status and a
+//! message.
+
+use std::fmt;
+
+use super::table::{
+    Causality, DISCS, ENUMERATIONS, Fixed, Input, Rotor, Tunable, Type, Var, VarSpec, Variability,
+};
+use super::value::{Number, Value};
+use super::{by_vr, spec_of, variables};
+use crate::sim::{MAX_RUB_STIFFNESS, MAX_SPEED, MIN_STEP};
+
+/// When a value is set, as far as settability goes (FMI 2.0 section 4.2.4 and table 2.2.7).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Phase {
+    /// Instantiated or in initialization mode: every parameter and input (all parameters are
+    /// `initial="exact"`).
+    Configuring,
+    /// Between communication steps: inputs and tunable parameters.
+    Stepping,
+}
+
+/// Why a value cannot be set.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ParamError {
+    /// No variable has this value reference.
+    UnknownReference { vr: u32 },
+    /// The value is not of the variable's type.
+    WrongType { name: String, vr: u32, ty: Type },
+    /// An output, or a fixed parameter after initialization.
+    NotSettable {
+        name: String,
+        causality: Causality,
+        variability: Variability,
+    },
+    /// The value is not one the variable accepts.
+    Invalid {
+        name: String,
+        value: Value,
+        reason: Reason,
+    },
+    /// A derivative for a variable that is not a Real input.
+    NoDerivative { name: String },
+    /// A derivative of an order other than 1.
+    DerivativeOrder { name: String, order: i32 },
+    /// A derivative that is not a finite number.
+    DerivativeNotFinite { name: String, value: f64 },
+    /// Saved values that do not fit this interface (another number of variables or rates).
+    Interface { values: usize, rates: usize },
+}
+
+/// What is wrong with a value.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Reason {
+    NotFinite,
+    /// Outside `[min, max]`; `note` says what the range stands for.
+    OutOfRange {
+        min: f64,
+        max: f64,
+        unit: Option<&'static str>,
+        note: Option<String>,
+    },
+    Negative,
+    NotPositive,
+    /// An integer that is no item of the enumeration.
+    NotAnItem {
+        ty: &'static str,
+    },
+    /// An empty file name.
+    Empty,
+}
+
+impl fmt::Display for Reason {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Reason::NotFinite => write!(f, "must be a finite number"),
+            Reason::OutOfRange {
+                min,
+                max,
+                unit,
+                note,
+            } => {
+                write!(f, "must lie in [{}, {}]", Number(*min), Number(*max))?;
+                if let Some(u) = unit {
+                    // Units in messages read as text: kg m, N s/m.
+                    write!(f, " {}", u.replace('.', " "))?;
+                }
+                if let Some(n) = note {
+                    write!(f, " ({n})")?;
+                }
+                Ok(())
+            }
+            Reason::Negative => write!(f, "must be >= 0"),
+            Reason::NotPositive => write!(f, "must be > 0"),
+            Reason::NotAnItem { ty } => {
+                write!(f, "must be one of")?;
+                let items = ENUMERATIONS
+                    .iter()
+                    .find(|e| e.0 == *ty)
+                    .map_or(&[][..], |e| e.1);
+                for (i, (name, value, _)) in items.iter().enumerate() {
+                    let sep = if i == 0 { "" } else { "," };
+                    write!(f, "{sep} {value} ({name})")?;
+                }
+                write!(f, " (the items of {ty})")
+            }
+            Reason::Empty => write!(f, "must name a geometry file"),
+        }
+    }
+}
+
+impl fmt::Display for ParamError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ParamError::UnknownReference { vr } => write!(
+                f,
+                "unknown value reference {vr} (see modelDescription.xml for the valid ones)"
+            ),
+            ParamError::WrongType { name, vr, ty } => {
+                write!(f, "`{name}` (value reference {vr}) is of type {ty:?}")
+            }
+            ParamError::NotSettable {
+                name, causality, ..
+            } => match causality {
+                Causality::Output => write!(f, "`{name}` is an output and cannot be set"),
+                Causality::Parameter | Causality::Input => write!(
+                    f,
+                    "`{name}` is a fixed parameter: it can be set only before \
+                     fmi2ExitInitializationMode"
+                ),
+            },
+            ParamError::Invalid {
+                name,
+                value,
+                reason,
+            } => write!(f, "`{name}` = {value}: {reason}"),
+            ParamError::NoDerivative { name } => write!(f, "`{name}` is not a Real input"),
+            ParamError::DerivativeOrder { name, order } => write!(
+                f,
+                "derivative order {order} of `{name}`: only order 1 is supported"
+            ),
+            ParamError::DerivativeNotFinite { name, value } => {
+                write!(f, "derivative of `{name}` = {value}: must be finite")
+            }
+            ParamError::Interface { .. } => {
+                write!(f, "it was made by another version of the interface")
+            }
+        }
+    }
+}
+
+impl std::error::Error for ParamError {}
+
+/// The table entry of a value reference.
+pub fn spec(vr: u32) -> Result<&'static VarSpec, ParamError> {
+    by_vr(vr).ok_or(ParamError::UnknownReference { vr })
+}
+
+/// Whether `s` may be set in `phase`.
+pub fn settable(s: &VarSpec, phase: Phase) -> Result<(), ParamError> {
+    let ok = match (phase, s.causality, s.variability) {
+        (_, Causality::Output, _) => false,
+        (Phase::Configuring, Causality::Parameter | Causality::Input, _) => true,
+        (Phase::Stepping, Causality::Input, _) => true,
+        (Phase::Stepping, Causality::Parameter, Variability::Tunable) => true,
+        (
+            Phase::Stepping,
+            Causality::Parameter,
+            Variability::Fixed | Variability::Continuous | Variability::Discrete,
+        ) => false,
+    };
+    if ok {
+        Ok(())
+    } else {
+        Err(ParamError::NotSettable {
+            name: s.name.clone(),
+            causality: s.causality,
+            variability: s.variability,
+        })
+    }
+}
+
+/// The largest speed in rev/min, for messages.
+fn max_rpm() -> f64 {
+    (MAX_SPEED * 30.0 / std::f64::consts::PI).round()
+}
+
+/// What is wrong with `v` for the parameter or input `s`, if anything.
+fn reason(s: &VarSpec, v: &Value) -> Option<Reason> {
+    let range = |min: f64, max: f64, note: Option<String>| Reason::OutOfRange {
+        min,
+        max,
+        unit: s.unit,
+        note,
+    };
+    if let Value::Real(x) = v
+        && !x.is_finite()
+    {
+        return Some(Reason::NotFinite);
+    }
+    let x = v.real().unwrap_or(0.0);
+    let outside = |min: f64, max: f64| !(min..=max).contains(&x);
+    let enumeration = || match (s.ty, v) {
+        (Type::Enumeration(ty), Value::Integer(n)) => ENUMERATIONS
+            .iter()
+            .find(|e| e.0 == ty)
+            .is_none_or(|e| e.1.iter().all(|item| item.1 != *n))
+            .then_some(Reason::NotAnItem { ty }),
+        _ => None,
+    };
+    match s.var {
+        Var::Input(Input::Speed(Rotor::Lp)) => outside(0.0, MAX_SPEED).then(|| {
+            range(
+                0.0,
+                MAX_SPEED,
+                Some(format!(
+                    "the LP speed defines +z; up to {} rev/min",
+                    max_rpm()
+                )),
+            )
+        }),
+        Var::Input(Input::Speed(Rotor::Hp)) => outside(-MAX_SPEED, MAX_SPEED).then(|| {
+            range(
+                -MAX_SPEED,
+                MAX_SPEED,
+                Some(format!(
+                    "+-{} rev/min; negative: counter-rotation",
+                    max_rpm()
+                )),
+            )
+        }),
+        Var::Input(Input::Unbalance(_)) => outside(0.0, 1.0).then(|| {
+            range(
+                0.0,
+                1.0,
+                Some("the direction is the unbalance phase".into()),
+            )
+        }),
+        Var::Tunable(t) => match t {
+            Tunable::RubStiffness => outside(0.0, MAX_RUB_STIFFNESS).then(|| {
+                range(
+                    0.0,
+                    MAX_RUB_STIFFNESS,
+                    Some(
+                        "rubbing contacts: about 1e6 to 1e9 N/m; the paper's Table 2: 8e6 N/m"
+                            .into(),
+                    ),
+                )
+            }),
+            Tunable::RubFriction => (x < 0.0).then_some(Reason::Negative),
+            Tunable::RubClearance | Tunable::RubRegularisation => {
+                (x <= 0.0).then_some(Reason::NotPositive)
+            }
+            Tunable::RubEnabled | Tunable::RubOffset(_) => None,
+        },
+        Var::Fixed(f) => match f {
+            Fixed::BearingStiffness(..) => (x <= 0.0).then_some(Reason::NotPositive),
+            Fixed::BearingDamping(..) | Fixed::RayleighAlpha | Fixed::RayleighBeta => {
+                (x < 0.0).then_some(Reason::Negative)
+            }
+            Fixed::SolverStep => outside(MIN_STEP, 1e-2)
+                .then(|| range(MIN_STEP, 1e-2, Some("default 1e-4 s".into()))),
+            Fixed::SolverHhtAlpha => {
+                outside(-1.0 / 3.0, 0.0).then(|| range(-1.0 / 3.0, 0.0, Some("-1/3 to 0".into())))
+            }
+            Fixed::CasingModel | Fixed::TorsionBoundary => enumeration(),
+            Fixed::Geometry => matches!(v, Value::Str(x) if x.is_empty()).then_some(Reason::Empty),
+            Fixed::UnbalancePhase(_) | Fixed::SolverStartSteady => None,
+        },
+        Var::Output(_) => None,
+    }
+}
+
+/// Whether `v` is a value of the right type that `s` accepts.
+pub fn validate(s: &VarSpec, v: &Value) -> Result<(), ParamError> {
+    if !s.ty.accepts(v) {
+        return Err(ParamError::WrongType {
+            name: s.name.clone(),
+            vr: s.vr,
+            ty: s.ty,
+        });
+    }
+    match reason(s, v) {
+        None => Ok(()),
+        Some(reason) => Err(ParamError::Invalid {
+            name: s.name.clone(),
+            value: v.clone(),
+            reason,
+        }),
+    }
+}
+
+/// The slot of an input's rate in [`Params::rates`].
+fn rate_slot(var: Var) -> Option<usize> {
+    match var {
+        Var::Input(Input::Speed(r)) => Some(match r {
+            Rotor::Lp => 0,
+            Rotor::Hp => 1,
+        }),
+        Var::Input(Input::Unbalance(k)) => Some(2 + k),
+        _ => None,
+    }
+}
+
+/// The number of input rates: the two speeds, then one unbalance per disc.
+pub const RATES: usize = 2 + DISCS;
+
+/// The value of every parameter and input, whether the importer set it, and the inputs' rates
+/// from fmi2SetRealInputDerivatives. Indexed like [`variables`]; outputs hold their zero.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Params {
+    values: Vec<Value>,
+    explicit: Vec<bool>,
+    rates: Vec<f64>,
+}
+
+impl Default for Params {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl Params {
+    /// The start values, nothing set.
+    pub fn new() -> Self {
+        let vars = variables();
+        Self {
+            values: vars
+                .iter()
+                .map(|s| s.start.clone().unwrap_or_else(|| s.ty.zero()))
+                .collect(),
+            explicit: vec![false; vars.len()],
+            rates: vec![0.0; RATES],
+        }
+    }
+
+    /// Saved values, checked like set ones: every parameter and input of the right type and
+    /// accepted, finite rates.
+    pub fn from_parts(
+        values: Vec<Value>,
+        explicit: Vec<bool>,
+        rates: Vec<f64>,
+    ) -> Result<Self, ParamError> {
+        let vars = variables();
+        if values.len() != vars.len() || explicit.len() != vars.len() || rates.len() != RATES {
+            return Err(ParamError::Interface {
+                values: values.len(),
+                rates: rates.len(),
+            });
+        }
+        for (s, v) in vars.iter().zip(&values) {
+            match s.causality {
+                Causality::Parameter | Causality::Input => validate(s, v)?,
+                Causality::Output if !s.ty.accepts(v) => {
+                    return Err(ParamError::WrongType {
+                        name: s.name.clone(),
+                        vr: s.vr,
+                        ty: s.ty,
+                    });
+                }
+                Causality::Output => {}
+            }
+        }
+        if let Some(x) = rates.iter().find(|x| !x.is_finite()) {
+            return Err(ParamError::DerivativeNotFinite {
+                name: "an input".into(),
+                value: *x,
+            });
+        }
+        Ok(Self {
+            values,
+            explicit,
+            rates,
+        })
+    }
+
+    pub fn values(&self) -> &[Value] {
+        &self.values
+    }
+
+    pub fn explicit(&self) -> &[bool] {
+        &self.explicit
+    }
+
+    /// The inputs' rates: the two speeds (rad/s^2), then the unbalances (kg m/s).
+    pub fn rates(&self) -> &[f64] {
+        &self.rates
+    }
+
+    /// The value of a variable (the zero Real for a `Var` beyond the interface).
+    pub fn value(&self, var: Var) -> &Value {
+        const NONE: &Value = &Value::Real(0.0);
+        spec_of(var).map_or(NONE, |s| &self.values[s.index])
+    }
+
+    /// A Real value (NaN for a variable of another type).
+    pub fn real(&self, var: Var) -> f64 {
+        self.value(var).real().unwrap_or(f64::NAN)
+    }
+
+    pub fn boolean(&self, var: Var) -> bool {
+        matches!(self.value(var), Value::Boolean(true))
+    }
+
+    pub fn integer(&self, var: Var) -> i32 {
+        match self.value(var) {
+            Value::Integer(v) => *v,
+            Value::Real(_) | Value::Boolean(_) | Value::Str(_) => 0,
+        }
+    }
+
+    pub fn string(&self, var: Var) -> &str {
+        match self.value(var) {
+            Value::Str(s) => s,
+            Value::Real(_) | Value::Integer(_) | Value::Boolean(_) => "",
+        }
+    }
+
+    /// Whether the importer set the variable (an explicit parameter overrides the geometry).
+    pub fn is_explicit(&self, var: Var) -> bool {
+        spec_of(var).is_some_and(|s| self.explicit[s.index])
+    }
+
+    /// The rate of an input (0 for other variables).
+    pub fn rate(&self, var: Var) -> f64 {
+        rate_slot(var).map_or(0.0, |i| self.rates[i])
+    }
+
+    /// Set `s` to `v` in `phase`: the type, the settability and the value are checked first.
+    /// An input set holds from now on: its rate is zeroed.
+    pub fn set(&mut self, s: &VarSpec, v: Value, phase: Phase) -> Result<(), ParamError> {
+        validate(s, &v)?;
+        settable(s, phase)?;
+        self.values[s.index] = v;
+        self.explicit[s.index] = true;
+        if let Some(i) = rate_slot(s.var) {
+            self.rates[i] = 0.0;
+        }
+        Ok(())
+    }
+
+    /// Set the rate of the Real input `s` (fmi2SetRealInputDerivatives, order 1 only).
+    pub fn set_rate(&mut self, s: &VarSpec, order: i32, rate: f64) -> Result<(), ParamError> {
+        let slot = match (s.causality, s.ty, rate_slot(s.var)) {
+            (Causality::Input, Type::Real, Some(i)) => i,
+            _ => {
+                return Err(ParamError::NoDerivative {
+                    name: s.name.clone(),
+                });
+            }
+        };
+        if order != 1 {
+            return Err(ParamError::DerivativeOrder {
+                name: s.name.clone(),
+                order,
+            });
+        }
+        if !rate.is_finite() {
+            return Err(ParamError::DerivativeNotFinite {
+                name: s.name.clone(),
+                value: rate,
+            });
+        }
+        self.rates[slot] = rate;
+        Ok(())
+    }
+
+    /// Whether the fixed parameters (values and explicit flags) are those of `other`: then a
+    /// simulation built from either is the same.
+    pub fn same_fixed(&self, other: &Params) -> bool {
+        variables().iter().all(|s| {
+            s.causality != Causality::Parameter
+                || s.variability == Variability::Tunable
+                || (self.values[s.index] == other.values[s.index]
+                    && self.explicit[s.index] == other.explicit[s.index])
+        })
+    }
+
+    /// The speeds, LP and HP (rad/s).
+    pub fn speeds(&self) -> [f64; 2] {
+        [Rotor::Lp, Rotor::Hp].map(|r| self.real(Var::Input(Input::Speed(r))))
+    }
+
+    /// The speeds' rates, LP and HP (rad/s^2).
+    pub fn speed_rates(&self) -> [f64; 2] {
+        [self.rates[0], self.rates[1]]
+    }
+
+    /// The unbalances, one per disc (kg m).
+    pub fn unbalances(&self) -> Vec<f64> {
+        (0..DISCS)
+            .map(|k| self.real(Var::Input(Input::Unbalance(k))))
+            .collect()
+    }
+
+    /// The unbalances' rates, one per disc (kg m/s).
+    pub fn unbalance_rates(&self) -> Vec<f64> {
+        self.rates[2..].to_vec()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::vars::by_name;
+
+    fn set(p: &mut Params, name: &str, v: Value, phase: Phase) -> Result<(), ParamError> {
+        p.set(by_name(name).unwrap(), v, phase)
+    }
+
+    #[test]
+    fn values_are_checked_and_kept() {
+        let mut p = Params::new();
+        let ok = |p: &mut Params, n: &str, x: f64| set(p, n, Value::Real(x), Phase::Configuring);
+        assert!(ok(&mut p, "lp.speed", 300.0).is_ok());
+        assert_eq!(p.real(Var::Input(Input::Speed(Rotor::Lp))), 300.0);
+        assert!(p.is_explicit(Var::Input(Input::Speed(Rotor::Lp))));
+        let e = ok(&mut p, "lp.speed", 1e5).unwrap_err();
+        assert!(e.to_string().contains("[0, 10000] rad/s"), "{e}");
+        let e = ok(&mut p, "rub.stiffness", 1e12).unwrap_err();
+        assert!(matches!(
+            e,
+            ParamError::Invalid {
+                reason: Reason::OutOfRange { max, .. },
+                ..
+            } if max == MAX_RUB_STIFFNESS
+        ));
+        assert!(matches!(
+            ok(&mut p, "disc[1].unbalance", f64::NAN),
+            Err(ParamError::Invalid {
+                reason: Reason::NotFinite,
+                ..
+            })
+        ));
+        let e = set(&mut p, "lp.speed", Value::Integer(3), Phase::Configuring).unwrap_err();
+        assert!(e.to_string().contains("is of type Real"), "{e}");
+        let e = set(
+            &mut p,
+            "casing.model",
+            Value::Integer(3),
+            Phase::Configuring,
+        )
+        .unwrap_err();
+        assert!(e.to_string().contains("1 (beam), 2 (point_mass)"), "{e}");
+        // The refused values left the store as it was.
+        assert_eq!(p.real(Var::Input(Input::Speed(Rotor::Lp))), 300.0);
+        assert!(!p.is_explicit(Var::Tunable(Tunable::RubStiffness)));
+    }
+
+    #[test]
+    fn fixed_parameters_only_before_initialisation() {
+        let mut p = Params::new();
+        let step = Value::Real(5e-5);
+        assert!(set(&mut p, "solver.step", step.clone(), Phase::Configuring).is_ok());
+        let e = set(&mut p, "solver.step", step, Phase::Stepping).unwrap_err();
+        assert!(matches!(e, ParamError::NotSettable { .. }));
+        assert!(e.to_string().contains("fixed"), "{e}");
+        assert!(set(&mut p, "rub.friction", Value::Real(0.2), Phase::Stepping).is_ok());
+        assert!(set(&mut p, "hp.speed", Value::Real(-10.0), Phase::Stepping).is_ok());
+        let e = set(&mut p, "disc[1].ux", Value::Real(0.0), Phase::Configuring).unwrap_err();
+        assert!(e.to_string().contains("is an output"), "{e}");
+    }
+
+    #[test]
+    fn a_set_input_drops_its_rate() {
+        let mut p = Params::new();
+        let lp = by_name("lp.speed").unwrap();
+        p.set_rate(lp, 1, 50.0).unwrap();
+        assert_eq!(p.rate(Var::Input(Input::Speed(Rotor::Lp))), 50.0);
+        assert!(p.set_rate(lp, 2, 1.0).is_err());
+        assert!(
+            p.set_rate(by_name("rub.friction").unwrap(), 1, 1.0)
+                .is_err()
+        );
+        p.set(lp, Value::Real(10.0), Phase::Stepping).unwrap();
+        assert_eq!(p.rate(Var::Input(Input::Speed(Rotor::Lp))), 0.0);
+    }
+
+    #[test]
+    fn saved_values_are_checked() {
+        let p = Params::new();
+        let back = Params::from_parts(
+            p.values().to_vec(),
+            p.explicit().to_vec(),
+            p.rates().to_vec(),
+        );
+        assert_eq!(back.as_ref(), Ok(&p));
+        let mut values = p.values().to_vec();
+        values[spec_of(Var::Fixed(Fixed::RayleighAlpha)).unwrap().index] = Value::Real(-1.0);
+        let e = Params::from_parts(values, p.explicit().to_vec(), p.rates().to_vec());
+        assert!(e.is_err());
+        let e = Params::from_parts(Vec::new(), Vec::new(), Vec::new()).unwrap_err();
+        assert!(matches!(e, ParamError::Interface { .. }));
+    }
+}
