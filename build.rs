@@ -5,13 +5,21 @@
 //! hash of the XML rendered with an empty `guid` attribute, so it changes exactly when the
 //! interface does.
 
-// The library compiles these two files too, and its build reports their lints: do not report
-// them twice (or with the build script's narrower use, as dead code) here.
+// The library compiles these files too, and its build reports their lints: do not report them
+// twice (or with the build script's narrower use, as dead code) here.
 #[allow(dead_code, clippy::all)]
 #[path = "src/model/geometry.rs"]
 mod geometry;
 
 #[allow(dead_code, clippy::all)]
+#[path = "src/sim/limits.rs"]
+mod limits;
+
+#[allow(dead_code, clippy::all)]
+#[path = "src/vars/spec.rs"]
+mod spec;
+
+#[allow(dead_code, unused_imports, clippy::all)]
 #[path = "src/vars/table.rs"]
 mod table;
 
@@ -19,16 +27,18 @@ mod table;
 #[path = "src/vars/value.rs"]
 mod value;
 
+#[allow(dead_code, clippy::all)]
+#[path = "src/vars/vr.rs"]
+mod vr;
+
 use std::io;
 use std::path::PathBuf;
 
 use quick_xml::Writer;
 use quick_xml::events::{BytesDecl, Event};
 
-use table::{Causality, Type, VarSpec, Variability};
+use table::{Causality, MODEL_IDENTIFIER, Type, VarSpec, Variability};
 use value::Value;
-
-const MODEL_IDENTIFIER: &str = "DualRotorCasing";
 const DESCRIPTION: &str = "Rub-impact dynamics of a dual-rotor aero-engine (LP and HP Timoshenko-beam rotors on \
 bearings) with its casing: spool speeds and disc unbalances in; node, disc, bearing and rub \
 responses out";
@@ -39,8 +49,11 @@ const BASE_UNITS: [&str; 8] = ["kg", "m", "s", "A", "K", "mol", "cd", "rad"];
 fn main() {
     for f in [
         "build.rs",
+        "src/sim/limits.rs",
+        "src/vars/spec.rs",
         "src/vars/table.rs",
         "src/vars/value.rs",
+        "src/vars/vr.rs",
         "src/model/geometry.rs",
         "data/default-geometry.json",
     ] {
@@ -49,7 +62,11 @@ fn main() {
 
     let g = geometry::Geometry::from_json(geometry::DEFAULT_GEOMETRY_JSON)
         .unwrap_or_else(|e| panic!("data/default-geometry.json: {e}"));
-    let vars = table::table(&g);
+    assert!(
+        vr::fits(&table::INTERFACE),
+        "the interface's sizes exceed the value-reference blocks of src/vars/vr.rs"
+    );
+    let vars = table::table(&g, &table::INTERFACE);
     check(&vars);
 
     let unsigned = render(&vars, "").expect("render modelDescription.xml");
@@ -67,13 +84,12 @@ fn main() {
 
 /// Fail the build early on a table that could not be rendered into a valid file.
 fn check(vars: &[VarSpec]) {
+    let mut seen = std::collections::BTreeMap::new();
     for (i, v) in vars.iter().enumerate() {
-        assert_eq!(
-            v.vr as usize,
-            i + 1,
-            "{}: value reference must be its 1-based position",
-            v.name
-        );
+        assert_eq!(v.index, i, "{}: index must be its position", v.name);
+        if let Some(other) = seen.insert(v.vr, &v.name) {
+            panic!("{} and {other} share the value reference {}", v.name, v.vr);
+        }
         if let Some(Value::Real(x)) = &v.start {
             assert!(x.is_finite(), "{}: start value {x} is not finite", v.name);
         }
@@ -133,7 +149,7 @@ fn render(vars: &[VarSpec], guid: &str) -> io::Result<String> {
             ("modelName", MODEL_IDENTIFIER),
             ("guid", guid),
             ("description", DESCRIPTION),
-            ("generationTool", "DualRotorCasing build.rs"),
+            ("generationTool", &format!("{MODEL_IDENTIFIER} build.rs")),
             ("variableNamingConvention", "structured"),
             ("numberOfEventIndicators", "0"),
         ])
@@ -244,7 +260,7 @@ fn default_experiment(w: &mut W) -> io::Result<()> {
     w.create_element("DefaultExperiment")
         .with_attribute(("startTime", "0"))
         .with_attribute(("stopTime", real(table::DEFAULT_STOP_TIME).as_str()))
-        .with_attribute(("stepSize", real(table::DEFAULT_STEP_SIZE).as_str()))
+        .with_attribute(("stepSize", real(limits::DEFAULT_STEP).as_str()))
         .write_empty()?;
     Ok(())
 }

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="DualRotorCasing" guid="{8fbeeb72-174f-436f-381f-ebc9f2c3de32}" description="Rub-impact dynamics of a dual-rotor aero-engine (LP and HP Timoshenko-beam rotors on bearings) with its casing: spool speeds and disc unbalances in; node, disc, bearing and rub responses out" generationTool="DualRotorCasing build.rs" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="DualRotorCasing" guid="{1834eaa4-9de1-7b6f-f695-2894db9a4e04}" description="Rub-impact dynamics of a dual-rotor aero-engine (LP and HP Timoshenko-beam rotors on bearings) with its casing: spool speeds and disc unbalances in; node, disc, bearing and rub responses out" generationTool="DualRotorCasing build.rs" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="DualRotorCasing" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -82,851 +82,851 @@
       <Real unit="rad/s" displayUnit="rpm" start="0.0"/>
     </ScalarVariable>
     <!-- Index 3 -->
-    <ScalarVariable name="disc[1].unbalance" valueReference="3" description="unbalance m e of disc 1 (disc1 LP compressor)" causality="input" variability="continuous">
+    <ScalarVariable name="disc[1].unbalance" valueReference="11" description="unbalance m e of disc 1 (disc1 LP compressor)" causality="input" variability="continuous">
       <Real unit="kg.m" start="0.000156"/>
     </ScalarVariable>
     <!-- Index 4 -->
-    <ScalarVariable name="disc[2].unbalance" valueReference="4" description="unbalance m e of disc 2 (disc2 LP turbine)" causality="input" variability="continuous">
+    <ScalarVariable name="disc[2].unbalance" valueReference="12" description="unbalance m e of disc 2 (disc2 LP turbine)" causality="input" variability="continuous">
       <Real unit="kg.m" start="0.000156"/>
     </ScalarVariable>
     <!-- Index 5 -->
-    <ScalarVariable name="disc[3].unbalance" valueReference="5" description="unbalance m e of disc 3 (disc3 HP compressor)" causality="input" variability="continuous">
+    <ScalarVariable name="disc[3].unbalance" valueReference="13" description="unbalance m e of disc 3 (disc3 HP compressor)" causality="input" variability="continuous">
       <Real unit="kg.m" start="0.000156"/>
     </ScalarVariable>
     <!-- Index 6 -->
-    <ScalarVariable name="disc[4].unbalance" valueReference="6" description="unbalance m e of disc 4 (disc4 HP turbine)" causality="input" variability="continuous">
+    <ScalarVariable name="disc[4].unbalance" valueReference="14" description="unbalance m e of disc 4 (disc4 HP turbine)" causality="input" variability="continuous">
       <Real unit="kg.m" start="0.000156"/>
     </ScalarVariable>
     <!-- Index 7 -->
-    <ScalarVariable name="rub.enabled" valueReference="7" description="rub law between disc 1 and the casing on or off" causality="parameter" variability="tunable">
+    <ScalarVariable name="rub.enabled" valueReference="100" description="rub law between disc 1 and the casing on or off" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- Index 8 -->
-    <ScalarVariable name="rub.stiffness" valueReference="8" description="contact stiffness k_r" causality="parameter" variability="tunable">
+    <ScalarVariable name="rub.stiffness" valueReference="101" description="contact stiffness k_r" causality="parameter" variability="tunable">
       <Real unit="N/m" start="8000000.0"/>
     </ScalarVariable>
     <!-- Index 9 -->
-    <ScalarVariable name="rub.friction" valueReference="9" description="Coulomb friction coefficient mu" causality="parameter" variability="tunable">
+    <ScalarVariable name="rub.friction" valueReference="102" description="Coulomb friction coefficient mu" causality="parameter" variability="tunable">
       <Real start="0.3"/>
     </ScalarVariable>
     <!-- Index 10 -->
-    <ScalarVariable name="rub.clearance" valueReference="10" description="minimum gap c = R_c - R_d - e" causality="parameter" variability="tunable">
+    <ScalarVariable name="rub.clearance" valueReference="103" description="minimum gap c = R_c - R_d - e" causality="parameter" variability="tunable">
       <Real unit="m" displayUnit="um" start="0.0001"/>
     </ScalarVariable>
     <!-- Index 11 -->
-    <ScalarVariable name="rub.casing_offset_x" valueReference="11" description="casing centre offset x_m" causality="parameter" variability="tunable">
+    <ScalarVariable name="rub.casing_offset_x" valueReference="104" description="casing centre offset x_m" causality="parameter" variability="tunable">
       <Real unit="m" displayUnit="um" start="8e-5"/>
     </ScalarVariable>
     <!-- Index 12 -->
-    <ScalarVariable name="rub.casing_offset_y" valueReference="12" description="casing centre offset y_m" causality="parameter" variability="tunable">
+    <ScalarVariable name="rub.casing_offset_y" valueReference="105" description="casing centre offset y_m" causality="parameter" variability="tunable">
       <Real unit="m" displayUnit="um" start="0.0"/>
     </ScalarVariable>
     <!-- Index 13 -->
-    <ScalarVariable name="rub.friction_regularisation" valueReference="13" description="velocity scale v_eps of the friction sign v / sqrt(v^2 + v_eps^2)" causality="parameter" variability="tunable">
+    <ScalarVariable name="rub.friction_regularisation" valueReference="106" description="velocity scale v_eps of the friction sign v / sqrt(v^2 + v_eps^2)" causality="parameter" variability="tunable">
       <Real unit="m/s" start="0.01"/>
     </ScalarVariable>
     <!-- Index 14 -->
-    <ScalarVariable name="disc[1].unbalance_phase" valueReference="14" description="phase of disc 1&apos;s unbalance relative to its spool angle" causality="parameter" variability="fixed">
+    <ScalarVariable name="disc[1].unbalance_phase" valueReference="301" description="phase of disc 1&apos;s unbalance relative to its spool angle" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- Index 15 -->
-    <ScalarVariable name="disc[2].unbalance_phase" valueReference="15" description="phase of disc 2&apos;s unbalance relative to its spool angle" causality="parameter" variability="fixed">
+    <ScalarVariable name="disc[2].unbalance_phase" valueReference="302" description="phase of disc 2&apos;s unbalance relative to its spool angle" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- Index 16 -->
-    <ScalarVariable name="disc[3].unbalance_phase" valueReference="16" description="phase of disc 3&apos;s unbalance relative to its spool angle" causality="parameter" variability="fixed">
+    <ScalarVariable name="disc[3].unbalance_phase" valueReference="303" description="phase of disc 3&apos;s unbalance relative to its spool angle" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- Index 17 -->
-    <ScalarVariable name="disc[4].unbalance_phase" valueReference="17" description="phase of disc 4&apos;s unbalance relative to its spool angle" causality="parameter" variability="fixed">
+    <ScalarVariable name="disc[4].unbalance_phase" valueReference="304" description="phase of disc 4&apos;s unbalance relative to its spool angle" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- Index 18 -->
-    <ScalarVariable name="bearing[1].kxx" valueReference="18" description="stiffness of bearing 1 (b1) in x" causality="parameter" variability="fixed">
+    <ScalarVariable name="bearing[1].kxx" valueReference="410" description="stiffness of bearing 1 (b1) in x" causality="parameter" variability="fixed">
       <Real unit="N/m" start="11414489.020195402"/>
     </ScalarVariable>
     <!-- Index 19 -->
-    <ScalarVariable name="bearing[1].kyy" valueReference="19" description="stiffness of bearing 1 (b1) in y" causality="parameter" variability="fixed">
+    <ScalarVariable name="bearing[1].kyy" valueReference="411" description="stiffness of bearing 1 (b1) in y" causality="parameter" variability="fixed">
       <Real unit="N/m" start="11414489.020195402"/>
     </ScalarVariable>
     <!-- Index 20 -->
-    <ScalarVariable name="bearing[1].cxx" valueReference="20" description="damping of bearing 1 (b1) in x" causality="parameter" variability="fixed">
+    <ScalarVariable name="bearing[1].cxx" valueReference="412" description="damping of bearing 1 (b1) in x" causality="parameter" variability="fixed">
       <Real unit="N.s/m" start="3000.0"/>
     </ScalarVariable>
     <!-- Index 21 -->
-    <ScalarVariable name="bearing[1].cyy" valueReference="21" description="damping of bearing 1 (b1) in y" causality="parameter" variability="fixed">
+    <ScalarVariable name="bearing[1].cyy" valueReference="413" description="damping of bearing 1 (b1) in y" causality="parameter" variability="fixed">
       <Real unit="N.s/m" start="3000.0"/>
     </ScalarVariable>
     <!-- Index 22 -->
-    <ScalarVariable name="bearing[2].kxx" valueReference="22" description="stiffness of bearing 2 (b2) in x" causality="parameter" variability="fixed">
+    <ScalarVariable name="bearing[2].kxx" valueReference="420" description="stiffness of bearing 2 (b2) in x" causality="parameter" variability="fixed">
       <Real unit="N/m" start="12754827.995359931"/>
     </ScalarVariable>
     <!-- Index 23 -->
-    <ScalarVariable name="bearing[2].kyy" valueReference="23" description="stiffness of bearing 2 (b2) in y" causality="parameter" variability="fixed">
+    <ScalarVariable name="bearing[2].kyy" valueReference="421" description="stiffness of bearing 2 (b2) in y" causality="parameter" variability="fixed">
       <Real unit="N/m" start="12754827.995359931"/>
     </ScalarVariable>
     <!-- Index 24 -->
-    <ScalarVariable name="bearing[2].cxx" valueReference="24" description="damping of bearing 2 (b2) in x" causality="parameter" variability="fixed">
+    <ScalarVariable name="bearing[2].cxx" valueReference="422" description="damping of bearing 2 (b2) in x" causality="parameter" variability="fixed">
       <Real unit="N.s/m" start="500.0"/>
     </ScalarVariable>
     <!-- Index 25 -->
-    <ScalarVariable name="bearing[2].cyy" valueReference="25" description="damping of bearing 2 (b2) in y" causality="parameter" variability="fixed">
+    <ScalarVariable name="bearing[2].cyy" valueReference="423" description="damping of bearing 2 (b2) in y" causality="parameter" variability="fixed">
       <Real unit="N.s/m" start="500.0"/>
     </ScalarVariable>
     <!-- Index 26 -->
-    <ScalarVariable name="bearing[3].kxx" valueReference="26" description="stiffness of bearing 3 (b3) in x" causality="parameter" variability="fixed">
+    <ScalarVariable name="bearing[3].kxx" valueReference="430" description="stiffness of bearing 3 (b3) in x" causality="parameter" variability="fixed">
       <Real unit="N/m" start="10681971.802126382"/>
     </ScalarVariable>
     <!-- Index 27 -->
-    <ScalarVariable name="bearing[3].kyy" valueReference="27" description="stiffness of bearing 3 (b3) in y" causality="parameter" variability="fixed">
+    <ScalarVariable name="bearing[3].kyy" valueReference="431" description="stiffness of bearing 3 (b3) in y" causality="parameter" variability="fixed">
       <Real unit="N/m" start="10681971.802126382"/>
     </ScalarVariable>
     <!-- Index 28 -->
-    <ScalarVariable name="bearing[3].cxx" valueReference="28" description="damping of bearing 3 (b3) in x" causality="parameter" variability="fixed">
+    <ScalarVariable name="bearing[3].cxx" valueReference="432" description="damping of bearing 3 (b3) in x" causality="parameter" variability="fixed">
       <Real unit="N.s/m" start="500.0"/>
     </ScalarVariable>
     <!-- Index 29 -->
-    <ScalarVariable name="bearing[3].cyy" valueReference="29" description="damping of bearing 3 (b3) in y" causality="parameter" variability="fixed">
+    <ScalarVariable name="bearing[3].cyy" valueReference="433" description="damping of bearing 3 (b3) in y" causality="parameter" variability="fixed">
       <Real unit="N.s/m" start="500.0"/>
     </ScalarVariable>
     <!-- Index 30 -->
-    <ScalarVariable name="bearing[4].kxx" valueReference="30" description="stiffness of bearing 4 (b4) in x" causality="parameter" variability="fixed">
+    <ScalarVariable name="bearing[4].kxx" valueReference="440" description="stiffness of bearing 4 (b4) in x" causality="parameter" variability="fixed">
       <Real unit="N/m" start="60963654.66440683"/>
     </ScalarVariable>
     <!-- Index 31 -->
-    <ScalarVariable name="bearing[4].kyy" valueReference="31" description="stiffness of bearing 4 (b4) in y" causality="parameter" variability="fixed">
+    <ScalarVariable name="bearing[4].kyy" valueReference="441" description="stiffness of bearing 4 (b4) in y" causality="parameter" variability="fixed">
       <Real unit="N/m" start="60963654.66440683"/>
     </ScalarVariable>
     <!-- Index 32 -->
-    <ScalarVariable name="bearing[4].cxx" valueReference="32" description="damping of bearing 4 (b4) in x" causality="parameter" variability="fixed">
+    <ScalarVariable name="bearing[4].cxx" valueReference="442" description="damping of bearing 4 (b4) in x" causality="parameter" variability="fixed">
       <Real unit="N.s/m" start="500.0"/>
     </ScalarVariable>
     <!-- Index 33 -->
-    <ScalarVariable name="bearing[4].cyy" valueReference="33" description="damping of bearing 4 (b4) in y" causality="parameter" variability="fixed">
+    <ScalarVariable name="bearing[4].cyy" valueReference="443" description="damping of bearing 4 (b4) in y" causality="parameter" variability="fixed">
       <Real unit="N.s/m" start="500.0"/>
     </ScalarVariable>
     <!-- Index 34 -->
-    <ScalarVariable name="bearing[5].kxx" valueReference="34" description="stiffness of bearing 5 (b5) in x" causality="parameter" variability="fixed">
+    <ScalarVariable name="bearing[5].kxx" valueReference="450" description="stiffness of bearing 5 (b5) in x" causality="parameter" variability="fixed">
       <Real unit="N/m" start="119223091.32062668"/>
     </ScalarVariable>
     <!-- Index 35 -->
-    <ScalarVariable name="bearing[5].kyy" valueReference="35" description="stiffness of bearing 5 (b5) in y" causality="parameter" variability="fixed">
+    <ScalarVariable name="bearing[5].kyy" valueReference="451" description="stiffness of bearing 5 (b5) in y" causality="parameter" variability="fixed">
       <Real unit="N/m" start="119223091.32062668"/>
     </ScalarVariable>
     <!-- Index 36 -->
-    <ScalarVariable name="bearing[5].cxx" valueReference="36" description="damping of bearing 5 (b5) in x" causality="parameter" variability="fixed">
+    <ScalarVariable name="bearing[5].cxx" valueReference="452" description="damping of bearing 5 (b5) in x" causality="parameter" variability="fixed">
       <Real unit="N.s/m" start="2000.0"/>
     </ScalarVariable>
     <!-- Index 37 -->
-    <ScalarVariable name="bearing[5].cyy" valueReference="37" description="damping of bearing 5 (b5) in y" causality="parameter" variability="fixed">
+    <ScalarVariable name="bearing[5].cyy" valueReference="453" description="damping of bearing 5 (b5) in y" causality="parameter" variability="fixed">
       <Real unit="N.s/m" start="2000.0"/>
     </ScalarVariable>
     <!-- Index 38 -->
-    <ScalarVariable name="bearing[6].kxx" valueReference="38" description="stiffness of bearing 6 (b6) in x" causality="parameter" variability="fixed">
+    <ScalarVariable name="bearing[6].kxx" valueReference="460" description="stiffness of bearing 6 (b6) in x" causality="parameter" variability="fixed">
       <Real unit="N/m" start="119223091.32062668"/>
     </ScalarVariable>
     <!-- Index 39 -->
-    <ScalarVariable name="bearing[6].kyy" valueReference="39" description="stiffness of bearing 6 (b6) in y" causality="parameter" variability="fixed">
+    <ScalarVariable name="bearing[6].kyy" valueReference="461" description="stiffness of bearing 6 (b6) in y" causality="parameter" variability="fixed">
       <Real unit="N/m" start="119223091.32062668"/>
     </ScalarVariable>
     <!-- Index 40 -->
-    <ScalarVariable name="bearing[6].cxx" valueReference="40" description="damping of bearing 6 (b6) in x" causality="parameter" variability="fixed">
+    <ScalarVariable name="bearing[6].cxx" valueReference="462" description="damping of bearing 6 (b6) in x" causality="parameter" variability="fixed">
       <Real unit="N.s/m" start="2000.0"/>
     </ScalarVariable>
     <!-- Index 41 -->
-    <ScalarVariable name="bearing[6].cyy" valueReference="41" description="damping of bearing 6 (b6) in y" causality="parameter" variability="fixed">
+    <ScalarVariable name="bearing[6].cyy" valueReference="463" description="damping of bearing 6 (b6) in y" causality="parameter" variability="fixed">
       <Real unit="N.s/m" start="2000.0"/>
     </ScalarVariable>
     <!-- Index 42 -->
-    <ScalarVariable name="damping.alpha" valueReference="42" description="Rayleigh damping alpha (C += alpha M)" causality="parameter" variability="fixed">
+    <ScalarVariable name="damping.alpha" valueReference="200" description="Rayleigh damping alpha (C += alpha M)" causality="parameter" variability="fixed">
       <Real unit="1/s" start="7.877426355269929"/>
     </ScalarVariable>
     <!-- Index 43 -->
-    <ScalarVariable name="damping.beta" valueReference="43" description="Rayleigh damping beta (C += beta K)" causality="parameter" variability="fixed">
+    <ScalarVariable name="damping.beta" valueReference="201" description="Rayleigh damping beta (C += beta K)" causality="parameter" variability="fixed">
       <Real unit="s" start="1.9003575294554668e-5"/>
     </ScalarVariable>
     <!-- Index 44 -->
-    <ScalarVariable name="solver.step" valueReference="44" description="largest internal step of the implicit integrator" causality="parameter" variability="fixed">
+    <ScalarVariable name="solver.step" valueReference="202" description="largest internal step of the implicit integrator" causality="parameter" variability="fixed">
       <Real unit="s" displayUnit="ms" start="0.0001"/>
     </ScalarVariable>
     <!-- Index 45 -->
-    <ScalarVariable name="solver.hht_alpha" valueReference="45" description="HHT alpha in [-1/3, 0]; 0 = Newmark average acceleration" causality="parameter" variability="fixed">
+    <ScalarVariable name="solver.hht_alpha" valueReference="203" description="HHT alpha in [-1/3, 0]; 0 = Newmark average acceleration" causality="parameter" variability="fixed">
       <Real start="0.0"/>
     </ScalarVariable>
     <!-- Index 46 -->
-    <ScalarVariable name="solver.start_steady" valueReference="46" description="start from the linear steady unbalance response instead of rest" causality="parameter" variability="fixed">
+    <ScalarVariable name="solver.start_steady" valueReference="204" description="start from the linear steady unbalance response instead of rest" causality="parameter" variability="fixed">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- Index 47 -->
-    <ScalarVariable name="casing.model" valueReference="47" description="casing variant" causality="parameter" variability="fixed">
+    <ScalarVariable name="casing.model" valueReference="205" description="casing variant" causality="parameter" variability="fixed">
       <Enumeration declaredType="CasingModel" start="1"/>
     </ScalarVariable>
     <!-- Index 48 -->
-    <ScalarVariable name="torsion.boundary" valueReference="48" description="torsional boundary condition of the rotors" causality="parameter" variability="fixed">
+    <ScalarVariable name="torsion.boundary" valueReference="206" description="torsional boundary condition of the rotors" causality="parameter" variability="fixed">
       <Enumeration declaredType="TorsionBoundary" start="1"/>
     </ScalarVariable>
     <!-- Index 49 -->
-    <ScalarVariable name="model.geometry" valueReference="49" description="geometry file: a name in the FMU&apos;s resources/ or an absolute path" causality="parameter" variability="fixed">
+    <ScalarVariable name="model.geometry" valueReference="207" description="geometry file: a name in the FMU&apos;s resources/ or an absolute path" causality="parameter" variability="fixed">
       <String start="default-geometry.json"/>
     </ScalarVariable>
     <!-- Index 50 -->
-    <ScalarVariable name="lp.node[1].ux" valueReference="50" description="lateral displacement x of lp node 1" causality="output" variability="continuous">
+    <ScalarVariable name="lp.node[1].ux" valueReference="1010" description="lateral displacement x of lp node 1" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 51 -->
-    <ScalarVariable name="lp.node[1].uy" valueReference="51" description="lateral displacement y of lp node 1" causality="output" variability="continuous">
+    <ScalarVariable name="lp.node[1].uy" valueReference="1011" description="lateral displacement y of lp node 1" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 52 -->
-    <ScalarVariable name="lp.node[1].rz" valueReference="52" description="torsional twist relative to the spool angle of lp node 1" causality="output" variability="continuous">
+    <ScalarVariable name="lp.node[1].rz" valueReference="1012" description="torsional twist relative to the spool angle of lp node 1" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- Index 53 -->
-    <ScalarVariable name="lp.node[2].ux" valueReference="53" description="lateral displacement x of lp node 2" causality="output" variability="continuous">
+    <ScalarVariable name="lp.node[2].ux" valueReference="1020" description="lateral displacement x of lp node 2" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 54 -->
-    <ScalarVariable name="lp.node[2].uy" valueReference="54" description="lateral displacement y of lp node 2" causality="output" variability="continuous">
+    <ScalarVariable name="lp.node[2].uy" valueReference="1021" description="lateral displacement y of lp node 2" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 55 -->
-    <ScalarVariable name="lp.node[2].rz" valueReference="55" description="torsional twist relative to the spool angle of lp node 2" causality="output" variability="continuous">
+    <ScalarVariable name="lp.node[2].rz" valueReference="1022" description="torsional twist relative to the spool angle of lp node 2" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- Index 56 -->
-    <ScalarVariable name="lp.node[3].ux" valueReference="56" description="lateral displacement x of lp node 3" causality="output" variability="continuous">
+    <ScalarVariable name="lp.node[3].ux" valueReference="1030" description="lateral displacement x of lp node 3" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 57 -->
-    <ScalarVariable name="lp.node[3].uy" valueReference="57" description="lateral displacement y of lp node 3" causality="output" variability="continuous">
+    <ScalarVariable name="lp.node[3].uy" valueReference="1031" description="lateral displacement y of lp node 3" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 58 -->
-    <ScalarVariable name="lp.node[3].rz" valueReference="58" description="torsional twist relative to the spool angle of lp node 3" causality="output" variability="continuous">
+    <ScalarVariable name="lp.node[3].rz" valueReference="1032" description="torsional twist relative to the spool angle of lp node 3" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- Index 59 -->
-    <ScalarVariable name="lp.node[4].ux" valueReference="59" description="lateral displacement x of lp node 4" causality="output" variability="continuous">
+    <ScalarVariable name="lp.node[4].ux" valueReference="1040" description="lateral displacement x of lp node 4" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 60 -->
-    <ScalarVariable name="lp.node[4].uy" valueReference="60" description="lateral displacement y of lp node 4" causality="output" variability="continuous">
+    <ScalarVariable name="lp.node[4].uy" valueReference="1041" description="lateral displacement y of lp node 4" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 61 -->
-    <ScalarVariable name="lp.node[4].rz" valueReference="61" description="torsional twist relative to the spool angle of lp node 4" causality="output" variability="continuous">
+    <ScalarVariable name="lp.node[4].rz" valueReference="1042" description="torsional twist relative to the spool angle of lp node 4" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- Index 62 -->
-    <ScalarVariable name="lp.node[5].ux" valueReference="62" description="lateral displacement x of lp node 5" causality="output" variability="continuous">
+    <ScalarVariable name="lp.node[5].ux" valueReference="1050" description="lateral displacement x of lp node 5" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 63 -->
-    <ScalarVariable name="lp.node[5].uy" valueReference="63" description="lateral displacement y of lp node 5" causality="output" variability="continuous">
+    <ScalarVariable name="lp.node[5].uy" valueReference="1051" description="lateral displacement y of lp node 5" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 64 -->
-    <ScalarVariable name="lp.node[5].rz" valueReference="64" description="torsional twist relative to the spool angle of lp node 5" causality="output" variability="continuous">
+    <ScalarVariable name="lp.node[5].rz" valueReference="1052" description="torsional twist relative to the spool angle of lp node 5" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- Index 65 -->
-    <ScalarVariable name="lp.node[6].ux" valueReference="65" description="lateral displacement x of lp node 6" causality="output" variability="continuous">
+    <ScalarVariable name="lp.node[6].ux" valueReference="1060" description="lateral displacement x of lp node 6" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 66 -->
-    <ScalarVariable name="lp.node[6].uy" valueReference="66" description="lateral displacement y of lp node 6" causality="output" variability="continuous">
+    <ScalarVariable name="lp.node[6].uy" valueReference="1061" description="lateral displacement y of lp node 6" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 67 -->
-    <ScalarVariable name="lp.node[6].rz" valueReference="67" description="torsional twist relative to the spool angle of lp node 6" causality="output" variability="continuous">
+    <ScalarVariable name="lp.node[6].rz" valueReference="1062" description="torsional twist relative to the spool angle of lp node 6" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- Index 68 -->
-    <ScalarVariable name="lp.node[7].ux" valueReference="68" description="lateral displacement x of lp node 7" causality="output" variability="continuous">
+    <ScalarVariable name="lp.node[7].ux" valueReference="1070" description="lateral displacement x of lp node 7" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 69 -->
-    <ScalarVariable name="lp.node[7].uy" valueReference="69" description="lateral displacement y of lp node 7" causality="output" variability="continuous">
+    <ScalarVariable name="lp.node[7].uy" valueReference="1071" description="lateral displacement y of lp node 7" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 70 -->
-    <ScalarVariable name="lp.node[7].rz" valueReference="70" description="torsional twist relative to the spool angle of lp node 7" causality="output" variability="continuous">
+    <ScalarVariable name="lp.node[7].rz" valueReference="1072" description="torsional twist relative to the spool angle of lp node 7" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- Index 71 -->
-    <ScalarVariable name="lp.node[8].ux" valueReference="71" description="lateral displacement x of lp node 8" causality="output" variability="continuous">
+    <ScalarVariable name="lp.node[8].ux" valueReference="1080" description="lateral displacement x of lp node 8" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 72 -->
-    <ScalarVariable name="lp.node[8].uy" valueReference="72" description="lateral displacement y of lp node 8" causality="output" variability="continuous">
+    <ScalarVariable name="lp.node[8].uy" valueReference="1081" description="lateral displacement y of lp node 8" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 73 -->
-    <ScalarVariable name="lp.node[8].rz" valueReference="73" description="torsional twist relative to the spool angle of lp node 8" causality="output" variability="continuous">
+    <ScalarVariable name="lp.node[8].rz" valueReference="1082" description="torsional twist relative to the spool angle of lp node 8" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- Index 74 -->
-    <ScalarVariable name="lp.node[9].ux" valueReference="74" description="lateral displacement x of lp node 9" causality="output" variability="continuous">
+    <ScalarVariable name="lp.node[9].ux" valueReference="1090" description="lateral displacement x of lp node 9" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 75 -->
-    <ScalarVariable name="lp.node[9].uy" valueReference="75" description="lateral displacement y of lp node 9" causality="output" variability="continuous">
+    <ScalarVariable name="lp.node[9].uy" valueReference="1091" description="lateral displacement y of lp node 9" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 76 -->
-    <ScalarVariable name="lp.node[9].rz" valueReference="76" description="torsional twist relative to the spool angle of lp node 9" causality="output" variability="continuous">
+    <ScalarVariable name="lp.node[9].rz" valueReference="1092" description="torsional twist relative to the spool angle of lp node 9" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- Index 77 -->
-    <ScalarVariable name="lp.node[10].ux" valueReference="77" description="lateral displacement x of lp node 10" causality="output" variability="continuous">
+    <ScalarVariable name="lp.node[10].ux" valueReference="1100" description="lateral displacement x of lp node 10" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 78 -->
-    <ScalarVariable name="lp.node[10].uy" valueReference="78" description="lateral displacement y of lp node 10" causality="output" variability="continuous">
+    <ScalarVariable name="lp.node[10].uy" valueReference="1101" description="lateral displacement y of lp node 10" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 79 -->
-    <ScalarVariable name="lp.node[10].rz" valueReference="79" description="torsional twist relative to the spool angle of lp node 10" causality="output" variability="continuous">
+    <ScalarVariable name="lp.node[10].rz" valueReference="1102" description="torsional twist relative to the spool angle of lp node 10" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- Index 80 -->
-    <ScalarVariable name="lp.node[11].ux" valueReference="80" description="lateral displacement x of lp node 11" causality="output" variability="continuous">
+    <ScalarVariable name="lp.node[11].ux" valueReference="1110" description="lateral displacement x of lp node 11" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 81 -->
-    <ScalarVariable name="lp.node[11].uy" valueReference="81" description="lateral displacement y of lp node 11" causality="output" variability="continuous">
+    <ScalarVariable name="lp.node[11].uy" valueReference="1111" description="lateral displacement y of lp node 11" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 82 -->
-    <ScalarVariable name="lp.node[11].rz" valueReference="82" description="torsional twist relative to the spool angle of lp node 11" causality="output" variability="continuous">
+    <ScalarVariable name="lp.node[11].rz" valueReference="1112" description="torsional twist relative to the spool angle of lp node 11" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- Index 83 -->
-    <ScalarVariable name="lp.node[12].ux" valueReference="83" description="lateral displacement x of lp node 12" causality="output" variability="continuous">
+    <ScalarVariable name="lp.node[12].ux" valueReference="1120" description="lateral displacement x of lp node 12" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 84 -->
-    <ScalarVariable name="lp.node[12].uy" valueReference="84" description="lateral displacement y of lp node 12" causality="output" variability="continuous">
+    <ScalarVariable name="lp.node[12].uy" valueReference="1121" description="lateral displacement y of lp node 12" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 85 -->
-    <ScalarVariable name="lp.node[12].rz" valueReference="85" description="torsional twist relative to the spool angle of lp node 12" causality="output" variability="continuous">
+    <ScalarVariable name="lp.node[12].rz" valueReference="1122" description="torsional twist relative to the spool angle of lp node 12" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- Index 86 -->
-    <ScalarVariable name="lp.node[13].ux" valueReference="86" description="lateral displacement x of lp node 13" causality="output" variability="continuous">
+    <ScalarVariable name="lp.node[13].ux" valueReference="1130" description="lateral displacement x of lp node 13" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 87 -->
-    <ScalarVariable name="lp.node[13].uy" valueReference="87" description="lateral displacement y of lp node 13" causality="output" variability="continuous">
+    <ScalarVariable name="lp.node[13].uy" valueReference="1131" description="lateral displacement y of lp node 13" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 88 -->
-    <ScalarVariable name="lp.node[13].rz" valueReference="88" description="torsional twist relative to the spool angle of lp node 13" causality="output" variability="continuous">
+    <ScalarVariable name="lp.node[13].rz" valueReference="1132" description="torsional twist relative to the spool angle of lp node 13" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- Index 89 -->
-    <ScalarVariable name="lp.node[14].ux" valueReference="89" description="lateral displacement x of lp node 14" causality="output" variability="continuous">
+    <ScalarVariable name="lp.node[14].ux" valueReference="1140" description="lateral displacement x of lp node 14" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 90 -->
-    <ScalarVariable name="lp.node[14].uy" valueReference="90" description="lateral displacement y of lp node 14" causality="output" variability="continuous">
+    <ScalarVariable name="lp.node[14].uy" valueReference="1141" description="lateral displacement y of lp node 14" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 91 -->
-    <ScalarVariable name="lp.node[14].rz" valueReference="91" description="torsional twist relative to the spool angle of lp node 14" causality="output" variability="continuous">
+    <ScalarVariable name="lp.node[14].rz" valueReference="1142" description="torsional twist relative to the spool angle of lp node 14" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- Index 92 -->
-    <ScalarVariable name="hp.node[1].ux" valueReference="92" description="lateral displacement x of hp node 1" causality="output" variability="continuous">
+    <ScalarVariable name="hp.node[1].ux" valueReference="2010" description="lateral displacement x of hp node 1" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 93 -->
-    <ScalarVariable name="hp.node[1].uy" valueReference="93" description="lateral displacement y of hp node 1" causality="output" variability="continuous">
+    <ScalarVariable name="hp.node[1].uy" valueReference="2011" description="lateral displacement y of hp node 1" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 94 -->
-    <ScalarVariable name="hp.node[1].rz" valueReference="94" description="torsional twist relative to the spool angle of hp node 1" causality="output" variability="continuous">
+    <ScalarVariable name="hp.node[1].rz" valueReference="2012" description="torsional twist relative to the spool angle of hp node 1" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- Index 95 -->
-    <ScalarVariable name="hp.node[2].ux" valueReference="95" description="lateral displacement x of hp node 2" causality="output" variability="continuous">
+    <ScalarVariable name="hp.node[2].ux" valueReference="2020" description="lateral displacement x of hp node 2" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 96 -->
-    <ScalarVariable name="hp.node[2].uy" valueReference="96" description="lateral displacement y of hp node 2" causality="output" variability="continuous">
+    <ScalarVariable name="hp.node[2].uy" valueReference="2021" description="lateral displacement y of hp node 2" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 97 -->
-    <ScalarVariable name="hp.node[2].rz" valueReference="97" description="torsional twist relative to the spool angle of hp node 2" causality="output" variability="continuous">
+    <ScalarVariable name="hp.node[2].rz" valueReference="2022" description="torsional twist relative to the spool angle of hp node 2" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- Index 98 -->
-    <ScalarVariable name="hp.node[3].ux" valueReference="98" description="lateral displacement x of hp node 3" causality="output" variability="continuous">
+    <ScalarVariable name="hp.node[3].ux" valueReference="2030" description="lateral displacement x of hp node 3" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 99 -->
-    <ScalarVariable name="hp.node[3].uy" valueReference="99" description="lateral displacement y of hp node 3" causality="output" variability="continuous">
+    <ScalarVariable name="hp.node[3].uy" valueReference="2031" description="lateral displacement y of hp node 3" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 100 -->
-    <ScalarVariable name="hp.node[3].rz" valueReference="100" description="torsional twist relative to the spool angle of hp node 3" causality="output" variability="continuous">
+    <ScalarVariable name="hp.node[3].rz" valueReference="2032" description="torsional twist relative to the spool angle of hp node 3" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- Index 101 -->
-    <ScalarVariable name="hp.node[4].ux" valueReference="101" description="lateral displacement x of hp node 4" causality="output" variability="continuous">
+    <ScalarVariable name="hp.node[4].ux" valueReference="2040" description="lateral displacement x of hp node 4" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 102 -->
-    <ScalarVariable name="hp.node[4].uy" valueReference="102" description="lateral displacement y of hp node 4" causality="output" variability="continuous">
+    <ScalarVariable name="hp.node[4].uy" valueReference="2041" description="lateral displacement y of hp node 4" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 103 -->
-    <ScalarVariable name="hp.node[4].rz" valueReference="103" description="torsional twist relative to the spool angle of hp node 4" causality="output" variability="continuous">
+    <ScalarVariable name="hp.node[4].rz" valueReference="2042" description="torsional twist relative to the spool angle of hp node 4" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- Index 104 -->
-    <ScalarVariable name="hp.node[5].ux" valueReference="104" description="lateral displacement x of hp node 5" causality="output" variability="continuous">
+    <ScalarVariable name="hp.node[5].ux" valueReference="2050" description="lateral displacement x of hp node 5" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 105 -->
-    <ScalarVariable name="hp.node[5].uy" valueReference="105" description="lateral displacement y of hp node 5" causality="output" variability="continuous">
+    <ScalarVariable name="hp.node[5].uy" valueReference="2051" description="lateral displacement y of hp node 5" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 106 -->
-    <ScalarVariable name="hp.node[5].rz" valueReference="106" description="torsional twist relative to the spool angle of hp node 5" causality="output" variability="continuous">
+    <ScalarVariable name="hp.node[5].rz" valueReference="2052" description="torsional twist relative to the spool angle of hp node 5" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- Index 107 -->
-    <ScalarVariable name="hp.node[6].ux" valueReference="107" description="lateral displacement x of hp node 6" causality="output" variability="continuous">
+    <ScalarVariable name="hp.node[6].ux" valueReference="2060" description="lateral displacement x of hp node 6" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 108 -->
-    <ScalarVariable name="hp.node[6].uy" valueReference="108" description="lateral displacement y of hp node 6" causality="output" variability="continuous">
+    <ScalarVariable name="hp.node[6].uy" valueReference="2061" description="lateral displacement y of hp node 6" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 109 -->
-    <ScalarVariable name="hp.node[6].rz" valueReference="109" description="torsional twist relative to the spool angle of hp node 6" causality="output" variability="continuous">
+    <ScalarVariable name="hp.node[6].rz" valueReference="2062" description="torsional twist relative to the spool angle of hp node 6" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- Index 110 -->
-    <ScalarVariable name="hp.node[7].ux" valueReference="110" description="lateral displacement x of hp node 7" causality="output" variability="continuous">
+    <ScalarVariable name="hp.node[7].ux" valueReference="2070" description="lateral displacement x of hp node 7" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 111 -->
-    <ScalarVariable name="hp.node[7].uy" valueReference="111" description="lateral displacement y of hp node 7" causality="output" variability="continuous">
+    <ScalarVariable name="hp.node[7].uy" valueReference="2071" description="lateral displacement y of hp node 7" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 112 -->
-    <ScalarVariable name="hp.node[7].rz" valueReference="112" description="torsional twist relative to the spool angle of hp node 7" causality="output" variability="continuous">
+    <ScalarVariable name="hp.node[7].rz" valueReference="2072" description="torsional twist relative to the spool angle of hp node 7" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- Index 113 -->
-    <ScalarVariable name="casing.node[1].ux" valueReference="113" description="casing node 1 displacement x" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[1].ux" valueReference="3010" description="casing node 1 displacement x" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 114 -->
-    <ScalarVariable name="casing.node[1].uy" valueReference="114" description="casing node 1 displacement y" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[1].uy" valueReference="3011" description="casing node 1 displacement y" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 115 -->
-    <ScalarVariable name="casing.node[1].ax" valueReference="115" description="casing node 1 acceleration x" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[1].ax" valueReference="3013" description="casing node 1 acceleration x" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
     <!-- Index 116 -->
-    <ScalarVariable name="casing.node[1].ay" valueReference="116" description="casing node 1 acceleration y" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[1].ay" valueReference="3014" description="casing node 1 acceleration y" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
     <!-- Index 117 -->
-    <ScalarVariable name="casing.node[2].ux" valueReference="117" description="casing node 2 displacement x" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[2].ux" valueReference="3020" description="casing node 2 displacement x" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 118 -->
-    <ScalarVariable name="casing.node[2].uy" valueReference="118" description="casing node 2 displacement y" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[2].uy" valueReference="3021" description="casing node 2 displacement y" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 119 -->
-    <ScalarVariable name="casing.node[2].ax" valueReference="119" description="casing node 2 acceleration x" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[2].ax" valueReference="3023" description="casing node 2 acceleration x" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
     <!-- Index 120 -->
-    <ScalarVariable name="casing.node[2].ay" valueReference="120" description="casing node 2 acceleration y" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[2].ay" valueReference="3024" description="casing node 2 acceleration y" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
     <!-- Index 121 -->
-    <ScalarVariable name="casing.node[3].ux" valueReference="121" description="casing node 3 displacement x" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[3].ux" valueReference="3030" description="casing node 3 displacement x" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 122 -->
-    <ScalarVariable name="casing.node[3].uy" valueReference="122" description="casing node 3 displacement y" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[3].uy" valueReference="3031" description="casing node 3 displacement y" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 123 -->
-    <ScalarVariable name="casing.node[3].ax" valueReference="123" description="casing node 3 acceleration x" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[3].ax" valueReference="3033" description="casing node 3 acceleration x" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
     <!-- Index 124 -->
-    <ScalarVariable name="casing.node[3].ay" valueReference="124" description="casing node 3 acceleration y" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[3].ay" valueReference="3034" description="casing node 3 acceleration y" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
     <!-- Index 125 -->
-    <ScalarVariable name="casing.node[4].ux" valueReference="125" description="casing node 4 displacement x" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[4].ux" valueReference="3040" description="casing node 4 displacement x" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 126 -->
-    <ScalarVariable name="casing.node[4].uy" valueReference="126" description="casing node 4 displacement y" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[4].uy" valueReference="3041" description="casing node 4 displacement y" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 127 -->
-    <ScalarVariable name="casing.node[4].ax" valueReference="127" description="casing node 4 acceleration x" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[4].ax" valueReference="3043" description="casing node 4 acceleration x" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
     <!-- Index 128 -->
-    <ScalarVariable name="casing.node[4].ay" valueReference="128" description="casing node 4 acceleration y" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[4].ay" valueReference="3044" description="casing node 4 acceleration y" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
     <!-- Index 129 -->
-    <ScalarVariable name="casing.node[5].ux" valueReference="129" description="casing node 5 displacement x" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[5].ux" valueReference="3050" description="casing node 5 displacement x" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 130 -->
-    <ScalarVariable name="casing.node[5].uy" valueReference="130" description="casing node 5 displacement y" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[5].uy" valueReference="3051" description="casing node 5 displacement y" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 131 -->
-    <ScalarVariable name="casing.node[5].ax" valueReference="131" description="casing node 5 acceleration x" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[5].ax" valueReference="3053" description="casing node 5 acceleration x" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
     <!-- Index 132 -->
-    <ScalarVariable name="casing.node[5].ay" valueReference="132" description="casing node 5 acceleration y" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[5].ay" valueReference="3054" description="casing node 5 acceleration y" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
     <!-- Index 133 -->
-    <ScalarVariable name="casing.node[6].ux" valueReference="133" description="casing node 6 displacement x" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[6].ux" valueReference="3060" description="casing node 6 displacement x" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 134 -->
-    <ScalarVariable name="casing.node[6].uy" valueReference="134" description="casing node 6 displacement y" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[6].uy" valueReference="3061" description="casing node 6 displacement y" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 135 -->
-    <ScalarVariable name="casing.node[6].ax" valueReference="135" description="casing node 6 acceleration x" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[6].ax" valueReference="3063" description="casing node 6 acceleration x" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
     <!-- Index 136 -->
-    <ScalarVariable name="casing.node[6].ay" valueReference="136" description="casing node 6 acceleration y" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[6].ay" valueReference="3064" description="casing node 6 acceleration y" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
     <!-- Index 137 -->
-    <ScalarVariable name="casing.node[7].ux" valueReference="137" description="casing node 7 displacement x" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[7].ux" valueReference="3070" description="casing node 7 displacement x" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 138 -->
-    <ScalarVariable name="casing.node[7].uy" valueReference="138" description="casing node 7 displacement y" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[7].uy" valueReference="3071" description="casing node 7 displacement y" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 139 -->
-    <ScalarVariable name="casing.node[7].ax" valueReference="139" description="casing node 7 acceleration x" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[7].ax" valueReference="3073" description="casing node 7 acceleration x" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
     <!-- Index 140 -->
-    <ScalarVariable name="casing.node[7].ay" valueReference="140" description="casing node 7 acceleration y" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[7].ay" valueReference="3074" description="casing node 7 acceleration y" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
     <!-- Index 141 -->
-    <ScalarVariable name="casing.node[8].ux" valueReference="141" description="casing node 8 displacement x" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[8].ux" valueReference="3080" description="casing node 8 displacement x" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 142 -->
-    <ScalarVariable name="casing.node[8].uy" valueReference="142" description="casing node 8 displacement y" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[8].uy" valueReference="3081" description="casing node 8 displacement y" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 143 -->
-    <ScalarVariable name="casing.node[8].ax" valueReference="143" description="casing node 8 acceleration x" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[8].ax" valueReference="3083" description="casing node 8 acceleration x" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
     <!-- Index 144 -->
-    <ScalarVariable name="casing.node[8].ay" valueReference="144" description="casing node 8 acceleration y" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[8].ay" valueReference="3084" description="casing node 8 acceleration y" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
     <!-- Index 145 -->
-    <ScalarVariable name="casing.node[9].ux" valueReference="145" description="casing node 9 displacement x" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[9].ux" valueReference="3090" description="casing node 9 displacement x" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 146 -->
-    <ScalarVariable name="casing.node[9].uy" valueReference="146" description="casing node 9 displacement y" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[9].uy" valueReference="3091" description="casing node 9 displacement y" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 147 -->
-    <ScalarVariable name="casing.node[9].ax" valueReference="147" description="casing node 9 acceleration x" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[9].ax" valueReference="3093" description="casing node 9 acceleration x" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
     <!-- Index 148 -->
-    <ScalarVariable name="casing.node[9].ay" valueReference="148" description="casing node 9 acceleration y" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[9].ay" valueReference="3094" description="casing node 9 acceleration y" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
     <!-- Index 149 -->
-    <ScalarVariable name="casing.node[10].ux" valueReference="149" description="casing node 10 displacement x" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[10].ux" valueReference="3100" description="casing node 10 displacement x" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 150 -->
-    <ScalarVariable name="casing.node[10].uy" valueReference="150" description="casing node 10 displacement y" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[10].uy" valueReference="3101" description="casing node 10 displacement y" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 151 -->
-    <ScalarVariable name="casing.node[10].ax" valueReference="151" description="casing node 10 acceleration x" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[10].ax" valueReference="3103" description="casing node 10 acceleration x" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
     <!-- Index 152 -->
-    <ScalarVariable name="casing.node[10].ay" valueReference="152" description="casing node 10 acceleration y" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[10].ay" valueReference="3104" description="casing node 10 acceleration y" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
     <!-- Index 153 -->
-    <ScalarVariable name="casing.node[11].ux" valueReference="153" description="casing node 11 displacement x" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[11].ux" valueReference="3110" description="casing node 11 displacement x" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 154 -->
-    <ScalarVariable name="casing.node[11].uy" valueReference="154" description="casing node 11 displacement y" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[11].uy" valueReference="3111" description="casing node 11 displacement y" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 155 -->
-    <ScalarVariable name="casing.node[11].ax" valueReference="155" description="casing node 11 acceleration x" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[11].ax" valueReference="3113" description="casing node 11 acceleration x" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
     <!-- Index 156 -->
-    <ScalarVariable name="casing.node[11].ay" valueReference="156" description="casing node 11 acceleration y" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[11].ay" valueReference="3114" description="casing node 11 acceleration y" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
     <!-- Index 157 -->
-    <ScalarVariable name="casing.node[12].ux" valueReference="157" description="casing node 12 displacement x" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[12].ux" valueReference="3120" description="casing node 12 displacement x" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 158 -->
-    <ScalarVariable name="casing.node[12].uy" valueReference="158" description="casing node 12 displacement y" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[12].uy" valueReference="3121" description="casing node 12 displacement y" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 159 -->
-    <ScalarVariable name="casing.node[12].ax" valueReference="159" description="casing node 12 acceleration x" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[12].ax" valueReference="3123" description="casing node 12 acceleration x" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
     <!-- Index 160 -->
-    <ScalarVariable name="casing.node[12].ay" valueReference="160" description="casing node 12 acceleration y" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[12].ay" valueReference="3124" description="casing node 12 acceleration y" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
     <!-- Index 161 -->
-    <ScalarVariable name="casing.node[13].ux" valueReference="161" description="casing node 13 displacement x" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[13].ux" valueReference="3130" description="casing node 13 displacement x" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 162 -->
-    <ScalarVariable name="casing.node[13].uy" valueReference="162" description="casing node 13 displacement y" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[13].uy" valueReference="3131" description="casing node 13 displacement y" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 163 -->
-    <ScalarVariable name="casing.node[13].ax" valueReference="163" description="casing node 13 acceleration x" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[13].ax" valueReference="3133" description="casing node 13 acceleration x" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
     <!-- Index 164 -->
-    <ScalarVariable name="casing.node[13].ay" valueReference="164" description="casing node 13 acceleration y" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[13].ay" valueReference="3134" description="casing node 13 acceleration y" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
     <!-- Index 165 -->
-    <ScalarVariable name="casing.node[14].ux" valueReference="165" description="casing node 14 displacement x" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[14].ux" valueReference="3140" description="casing node 14 displacement x" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 166 -->
-    <ScalarVariable name="casing.node[14].uy" valueReference="166" description="casing node 14 displacement y" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[14].uy" valueReference="3141" description="casing node 14 displacement y" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 167 -->
-    <ScalarVariable name="casing.node[14].ax" valueReference="167" description="casing node 14 acceleration x" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[14].ax" valueReference="3143" description="casing node 14 acceleration x" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
     <!-- Index 168 -->
-    <ScalarVariable name="casing.node[14].ay" valueReference="168" description="casing node 14 acceleration y" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[14].ay" valueReference="3144" description="casing node 14 acceleration y" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
     <!-- Index 169 -->
-    <ScalarVariable name="casing.node[15].ux" valueReference="169" description="casing node 15 displacement x" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[15].ux" valueReference="3150" description="casing node 15 displacement x" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 170 -->
-    <ScalarVariable name="casing.node[15].uy" valueReference="170" description="casing node 15 displacement y" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[15].uy" valueReference="3151" description="casing node 15 displacement y" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 171 -->
-    <ScalarVariable name="casing.node[15].ax" valueReference="171" description="casing node 15 acceleration x" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[15].ax" valueReference="3153" description="casing node 15 acceleration x" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
     <!-- Index 172 -->
-    <ScalarVariable name="casing.node[15].ay" valueReference="172" description="casing node 15 acceleration y" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[15].ay" valueReference="3154" description="casing node 15 acceleration y" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
     <!-- Index 173 -->
-    <ScalarVariable name="casing.node[16].ux" valueReference="173" description="casing node 16 displacement x" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[16].ux" valueReference="3160" description="casing node 16 displacement x" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 174 -->
-    <ScalarVariable name="casing.node[16].uy" valueReference="174" description="casing node 16 displacement y" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[16].uy" valueReference="3161" description="casing node 16 displacement y" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 175 -->
-    <ScalarVariable name="casing.node[16].ax" valueReference="175" description="casing node 16 acceleration x" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[16].ax" valueReference="3163" description="casing node 16 acceleration x" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
     <!-- Index 176 -->
-    <ScalarVariable name="casing.node[16].ay" valueReference="176" description="casing node 16 acceleration y" causality="output" variability="continuous">
+    <ScalarVariable name="casing.node[16].ay" valueReference="3164" description="casing node 16 acceleration y" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
     <!-- Index 177 -->
-    <ScalarVariable name="disc[1].ux" valueReference="177" description="disc 1 ux" causality="output" variability="continuous">
+    <ScalarVariable name="disc[1].ux" valueReference="4010" description="disc 1 ux" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 178 -->
-    <ScalarVariable name="disc[1].uy" valueReference="178" description="disc 1 uy" causality="output" variability="continuous">
+    <ScalarVariable name="disc[1].uy" valueReference="4011" description="disc 1 uy" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 179 -->
-    <ScalarVariable name="disc[1].rz" valueReference="179" description="disc 1 rz" causality="output" variability="continuous">
+    <ScalarVariable name="disc[1].rz" valueReference="4012" description="disc 1 rz" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- Index 180 -->
-    <ScalarVariable name="disc[2].ux" valueReference="180" description="disc 2 ux" causality="output" variability="continuous">
+    <ScalarVariable name="disc[2].ux" valueReference="4020" description="disc 2 ux" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 181 -->
-    <ScalarVariable name="disc[2].uy" valueReference="181" description="disc 2 uy" causality="output" variability="continuous">
+    <ScalarVariable name="disc[2].uy" valueReference="4021" description="disc 2 uy" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 182 -->
-    <ScalarVariable name="disc[2].rz" valueReference="182" description="disc 2 rz" causality="output" variability="continuous">
+    <ScalarVariable name="disc[2].rz" valueReference="4022" description="disc 2 rz" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- Index 183 -->
-    <ScalarVariable name="disc[3].ux" valueReference="183" description="disc 3 ux" causality="output" variability="continuous">
+    <ScalarVariable name="disc[3].ux" valueReference="4030" description="disc 3 ux" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 184 -->
-    <ScalarVariable name="disc[3].uy" valueReference="184" description="disc 3 uy" causality="output" variability="continuous">
+    <ScalarVariable name="disc[3].uy" valueReference="4031" description="disc 3 uy" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 185 -->
-    <ScalarVariable name="disc[3].rz" valueReference="185" description="disc 3 rz" causality="output" variability="continuous">
+    <ScalarVariable name="disc[3].rz" valueReference="4032" description="disc 3 rz" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- Index 186 -->
-    <ScalarVariable name="disc[4].ux" valueReference="186" description="disc 4 ux" causality="output" variability="continuous">
+    <ScalarVariable name="disc[4].ux" valueReference="4040" description="disc 4 ux" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 187 -->
-    <ScalarVariable name="disc[4].uy" valueReference="187" description="disc 4 uy" causality="output" variability="continuous">
+    <ScalarVariable name="disc[4].uy" valueReference="4041" description="disc 4 uy" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 188 -->
-    <ScalarVariable name="disc[4].rz" valueReference="188" description="disc 4 rz" causality="output" variability="continuous">
+    <ScalarVariable name="disc[4].rz" valueReference="4042" description="disc 4 rz" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- Index 189 -->
-    <ScalarVariable name="rub.penetration" valueReference="189" description="penetration delta = xi - e - c (0 out of contact)" causality="output" variability="continuous">
+    <ScalarVariable name="rub.penetration" valueReference="5000" description="penetration delta = xi - e - c (0 out of contact)" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- Index 190 -->
-    <ScalarVariable name="rub.normal_force" valueReference="190" description="normal rub force F_N = k_r delta" causality="output" variability="continuous">
+    <ScalarVariable name="rub.normal_force" valueReference="5001" description="normal rub force F_N = k_r delta" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- Index 191 -->
-    <ScalarVariable name="rub.friction_force" valueReference="191" description="friction force F_T = mu F_N s(v_s), signed like the sliding velocity" causality="output" variability="continuous">
+    <ScalarVariable name="rub.friction_force" valueReference="5002" description="friction force F_T = mu F_N s(v_s), signed like the sliding velocity" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- Index 192 -->
-    <ScalarVariable name="rub.disc_fx" valueReference="192" description="rub force on disc 1, x" causality="output" variability="continuous">
+    <ScalarVariable name="rub.disc_fx" valueReference="5003" description="rub force on disc 1, x" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- Index 193 -->
-    <ScalarVariable name="rub.disc_fy" valueReference="193" description="rub force on disc 1, y" causality="output" variability="continuous">
+    <ScalarVariable name="rub.disc_fy" valueReference="5004" description="rub force on disc 1, y" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- Index 194 -->
-    <ScalarVariable name="rub.contact" valueReference="194" description="disc 1 touches the casing" causality="output" variability="discrete">
+    <ScalarVariable name="rub.contact" valueReference="5005" description="disc 1 touches the casing" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
     <!-- Index 195 -->
-    <ScalarVariable name="rub.sliding_velocity" valueReference="195" description="sliding velocity of the disc rim on the casing" causality="output" variability="continuous">
+    <ScalarVariable name="rub.sliding_velocity" valueReference="5006" description="sliding velocity of the disc rim on the casing" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- Index 196 -->
-    <ScalarVariable name="bearing[1].fx" valueReference="196" description="load carried by bearing 1, x: K (u_a - u_b) + C (v_a - v_b)" causality="output" variability="continuous">
+    <ScalarVariable name="bearing[1].fx" valueReference="6010" description="load carried by bearing 1, x: K (u_a - u_b) + C (v_a - v_b)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- Index 197 -->
-    <ScalarVariable name="bearing[1].fy" valueReference="197" description="load carried by bearing 1, y: K (u_a - u_b) + C (v_a - v_b)" causality="output" variability="continuous">
+    <ScalarVariable name="bearing[1].fy" valueReference="6011" description="load carried by bearing 1, y: K (u_a - u_b) + C (v_a - v_b)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- Index 198 -->
-    <ScalarVariable name="bearing[2].fx" valueReference="198" description="load carried by bearing 2, x: K (u_a - u_b) + C (v_a - v_b)" causality="output" variability="continuous">
+    <ScalarVariable name="bearing[2].fx" valueReference="6020" description="load carried by bearing 2, x: K (u_a - u_b) + C (v_a - v_b)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- Index 199 -->
-    <ScalarVariable name="bearing[2].fy" valueReference="199" description="load carried by bearing 2, y: K (u_a - u_b) + C (v_a - v_b)" causality="output" variability="continuous">
+    <ScalarVariable name="bearing[2].fy" valueReference="6021" description="load carried by bearing 2, y: K (u_a - u_b) + C (v_a - v_b)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- Index 200 -->
-    <ScalarVariable name="bearing[3].fx" valueReference="200" description="load carried by bearing 3, x: K (u_a - u_b) + C (v_a - v_b)" causality="output" variability="continuous">
+    <ScalarVariable name="bearing[3].fx" valueReference="6030" description="load carried by bearing 3, x: K (u_a - u_b) + C (v_a - v_b)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- Index 201 -->
-    <ScalarVariable name="bearing[3].fy" valueReference="201" description="load carried by bearing 3, y: K (u_a - u_b) + C (v_a - v_b)" causality="output" variability="continuous">
+    <ScalarVariable name="bearing[3].fy" valueReference="6031" description="load carried by bearing 3, y: K (u_a - u_b) + C (v_a - v_b)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- Index 202 -->
-    <ScalarVariable name="bearing[4].fx" valueReference="202" description="load carried by bearing 4, x: K (u_a - u_b) + C (v_a - v_b)" causality="output" variability="continuous">
+    <ScalarVariable name="bearing[4].fx" valueReference="6040" description="load carried by bearing 4, x: K (u_a - u_b) + C (v_a - v_b)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- Index 203 -->
-    <ScalarVariable name="bearing[4].fy" valueReference="203" description="load carried by bearing 4, y: K (u_a - u_b) + C (v_a - v_b)" causality="output" variability="continuous">
+    <ScalarVariable name="bearing[4].fy" valueReference="6041" description="load carried by bearing 4, y: K (u_a - u_b) + C (v_a - v_b)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- Index 204 -->
-    <ScalarVariable name="bearing[5].fx" valueReference="204" description="load carried by bearing 5, x: K (u_a - u_b) + C (v_a - v_b)" causality="output" variability="continuous">
+    <ScalarVariable name="bearing[5].fx" valueReference="6050" description="load carried by bearing 5, x: K (u_a - u_b) + C (v_a - v_b)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- Index 205 -->
-    <ScalarVariable name="bearing[5].fy" valueReference="205" description="load carried by bearing 5, y: K (u_a - u_b) + C (v_a - v_b)" causality="output" variability="continuous">
+    <ScalarVariable name="bearing[5].fy" valueReference="6051" description="load carried by bearing 5, y: K (u_a - u_b) + C (v_a - v_b)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- Index 206 -->
-    <ScalarVariable name="bearing[6].fx" valueReference="206" description="load carried by bearing 6, x: K (u_a - u_b) + C (v_a - v_b)" causality="output" variability="continuous">
+    <ScalarVariable name="bearing[6].fx" valueReference="6060" description="load carried by bearing 6, x: K (u_a - u_b) + C (v_a - v_b)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- Index 207 -->
-    <ScalarVariable name="bearing[6].fy" valueReference="207" description="load carried by bearing 6, y: K (u_a - u_b) + C (v_a - v_b)" causality="output" variability="continuous">
+    <ScalarVariable name="bearing[6].fy" valueReference="6061" description="load carried by bearing 6, y: K (u_a - u_b) + C (v_a - v_b)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- Index 208 -->
-    <ScalarVariable name="lp.rub_torque" valueReference="208" description="rub torque about +z on the lp rotor (negative opposes positive spin)" causality="output" variability="continuous">
+    <ScalarVariable name="lp.rub_torque" valueReference="5100" description="rub torque about +z on the lp rotor (negative opposes positive spin)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 209 -->
-    <ScalarVariable name="hp.rub_torque" valueReference="209" description="rub torque about +z on the hp rotor (negative opposes positive spin)" causality="output" variability="continuous">
+    <ScalarVariable name="hp.rub_torque" valueReference="5101" description="rub torque about +z on the hp rotor (negative opposes positive spin)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 210 -->
-    <ScalarVariable name="lp.drive_torque" valueReference="210" description="reaction torque of the lp drive clamp about +z (0 for free-free torsion)" causality="output" variability="continuous">
+    <ScalarVariable name="lp.drive_torque" valueReference="5110" description="reaction torque of the lp drive clamp about +z (0 for free-free torsion)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 211 -->
-    <ScalarVariable name="hp.drive_torque" valueReference="211" description="reaction torque of the hp drive clamp about +z (0 for free-free torsion)" causality="output" variability="continuous">
+    <ScalarVariable name="hp.drive_torque" valueReference="5111" description="reaction torque of the hp drive clamp about +z (0 for free-free torsion)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 212 -->
-    <ScalarVariable name="lp.angle" valueReference="212" description="lp spool angle, the integral of its speed" causality="output" variability="continuous">
+    <ScalarVariable name="lp.angle" valueReference="5120" description="lp spool angle, the integral of its speed" causality="output" variability="continuous">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- Index 213 -->
-    <ScalarVariable name="hp.angle" valueReference="213" description="hp spool angle, the integral of its speed" causality="output" variability="continuous">
+    <ScalarVariable name="hp.angle" valueReference="5121" description="hp spool angle, the integral of its speed" causality="output" variability="continuous">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- Index 214 -->
-    <ScalarVariable name="model.vibration_energy" valueReference="214" description="kinetic plus strain energy of the vibration, v^T M v / 2 + u^T K u / 2" causality="output" variability="continuous">
+    <ScalarVariable name="model.vibration_energy" valueReference="5200" description="kinetic plus strain energy of the vibration, v^T M v / 2 + u^T K u / 2" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
   </ModelVariables>

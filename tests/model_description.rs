@@ -9,8 +9,8 @@ use dual_rotor_casing::vars::{self, GUID, MODEL_DESCRIPTION};
 
 const REFRESH: &str = "modelDescription/modelDescription.xml differs from the one build.rs generates \
 from src/vars/table.rs. If the interface change is intended, refresh the committed copy with \
-`scripts/update-model-description` and commit it (check that only appended variables changed: \
-value references are append-only).";
+`scripts/update-model-description` and commit it (check that no existing value reference \
+changed: they are stable, see src/vars/vr.rs).";
 
 fn committed() -> String {
     let path = concat!(
@@ -61,7 +61,7 @@ fn parses_with_fmi_schema() {
     let md: fmi_schema::fmi2::Fmi2ModelDescription = MODEL_DESCRIPTION
         .parse()
         .unwrap_or_else(|e| panic!("fmi-schema rejects the file: {e:?}"));
-    let table = vars::table::table(&Geometry::default_model());
+    let table = vars::table::table(&Geometry::default_model(), &vars::table::INTERFACE);
     assert_eq!(md.fmi_version, "2.0");
     assert_eq!(md.guid, GUID);
     assert_eq!(md.num_variables(), table.len());
@@ -81,7 +81,7 @@ fn parses_with_fmi_schema() {
 #[test]
 fn matches_the_table() {
     let root = parse(MODEL_DESCRIPTION);
-    let table = vars::table::table(&Geometry::default_model());
+    let table = vars::table::table(&Geometry::default_model(), &vars::table::INTERFACE);
     let svs = root
         .child("ModelVariables")
         .children_named("ScalarVariable");
@@ -191,24 +191,63 @@ fn names_follow_the_structured_convention_and_are_unique() {
 }
 
 #[test]
-fn value_references_are_one_to_n() {
+fn value_references_are_unique_and_follow_the_blocks() {
     let root = parse(MODEL_DESCRIPTION);
     let svs = root
         .child("ModelVariables")
         .children_named("ScalarVariable");
-    for (i, sv) in svs.iter().enumerate() {
+    let mut seen = HashSet::new();
+    for (sv, t) in svs.iter().zip(vars::variables()) {
         let vr: u32 = sv
             .attr("valueReference")
             .expect("valueReference")
             .parse()
             .expect("unsigned");
+        let name = sv.attr("name").unwrap();
+        assert!(seen.insert(vr), "{name}: value reference {vr} twice");
         assert_eq!(
-            vr as usize,
-            i + 1,
-            "{}: VR must be its 1-based position (append-only policy)",
-            sv.attr("name").unwrap()
+            vr,
+            vars::vr::value_reference(t.var),
+            "{name}: VR must be the one of its block (src/vars/vr.rs)"
         );
     }
+}
+
+/// Adding a node, a disc or a bearing shifts no existing value reference.
+#[test]
+fn a_bigger_interface_keeps_every_value_reference() {
+    let g = Geometry::default_model();
+    let base = vars::table::table(&g, &vars::table::INTERFACE);
+    let i = vars::table::INTERFACE;
+    let bigger = [
+        vars::table::Sizes {
+            lp_nodes: i.lp_nodes + 1,
+            ..i
+        },
+        vars::table::Sizes {
+            hp_nodes: i.hp_nodes + 1,
+            casing_nodes: i.casing_nodes + 1,
+            discs: i.discs + 1,
+            bearings: i.bearings + 1,
+            ..i
+        },
+    ];
+    for sizes in bigger {
+        assert!(vars::vr::fits(&sizes));
+        let t = vars::table::table(&g, &sizes);
+        assert!(t.len() > base.len());
+        let by_name: BTreeMap<&str, u32> = t.iter().map(|s| (s.name.as_str(), s.vr)).collect();
+        for s in &base {
+            assert_eq!(by_name.get(s.name.as_str()), Some(&s.vr), "{}", s.name);
+        }
+        let unique: HashSet<u32> = t.iter().map(|s| s.vr).collect();
+        assert_eq!(unique.len(), t.len(), "{sizes:?}: value references collide");
+    }
+    // The one more LP node is lp.node[15], after lp.node[14].
+    let t = vars::table::table(&g, &bigger[0]);
+    let vr = |n: &str| t.iter().find(|s| s.name == n).map(|s| s.vr);
+    assert_eq!(vr("lp.node[15].ux"), Some(1150));
+    assert_eq!(vr("lp.node[14].rz"), Some(1142));
 }
 
 #[test]

@@ -149,7 +149,8 @@ fn real() -> impl Strategy<Value = Real> {
 /// Value references: mostly parameters and inputs, also any variable, 0 and unknown ones.
 fn value_reference() -> impl Strategy<Value = u32> {
     let vars = variables();
-    let n = vars.len() as u32;
+    let all: Vec<u32> = vars.iter().map(|s| s.vr).collect();
+    let max = all.iter().copied().max().unwrap_or(0);
     let settable: Vec<u32> = vars
         .iter()
         .filter(|s| s.causality != Causality::Output)
@@ -157,8 +158,8 @@ fn value_reference() -> impl Strategy<Value = u32> {
         .collect();
     prop_oneof![
         4 => proptest::sample::select(settable),
-        3 => 1..=n,
-        1 => prop_oneof![Just(0), (n + 1)..=u32::MAX],
+        3 => proptest::sample::select(all),
+        1 => prop_oneof![Just(0), (max + 1)..=u32::MAX],
     ]
 }
 
@@ -297,7 +298,7 @@ struct Model {
 }
 
 fn spec(v: u32) -> Option<&'static dual_rotor_casing::vars::table::VarSpec> {
-    v.checked_sub(1).and_then(|i| variables().get(i as usize))
+    dual_rotor_casing::vars::by_vr(v)
 }
 
 /// The sane value of a Real variable for a factor in [0.9, 1.1].

@@ -12,13 +12,11 @@ use std::io::Write;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use dual_rotor_casing::model::geometry::{DEFAULT_GEOMETRY_JSON, Geometry};
-use dual_rotor_casing::vars::table::{self, Causality, Type, VarSpec};
-use dual_rotor_casing::vars::{GUID, MODEL_DESCRIPTION};
+use dual_rotor_casing::model::geometry::DEFAULT_GEOMETRY_JSON;
+use dual_rotor_casing::vars::table::{Causality, Type, VarSpec};
+use dual_rotor_casing::vars::{GUID, MODEL_DESCRIPTION, MODEL_IDENTIFIER};
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, DateTime, ZipWriter};
-
-const MODEL_IDENTIFIER: &str = "DualRotorCasing";
 
 const USAGE: &str = "usage: pack-fmu --lib PATH_TO_SO --out PATH.fmu";
 
@@ -137,7 +135,7 @@ fn rows(vars: &[&VarSpec]) -> String {
 
 /// A short static page built from the variable table: no scripts, no external links.
 fn documentation() -> String {
-    let vars = table::table(&Geometry::default_model());
+    let vars = dual_rotor_casing::vars::variables();
     let inputs: Vec<&VarSpec> = vars
         .iter()
         .filter(|v| v.causality == Causality::Input)

@@ -12,7 +12,7 @@ use std::ffi::c_void;
 use std::fmt;
 
 use super::fsm::Fsm;
-use crate::vars::{GUID, Value};
+use crate::vars::{GUID, MODEL_IDENTIFIER, Value};
 
 const MAGIC: &[u8; 8] = b"DRCSTATE";
 const VERSION: u32 = 1;
@@ -84,7 +84,10 @@ impl fmt::Display for StateError {
                 write!(f, "{len} bytes are too few to be an FMU state")
             }
             StateError::BadMagic => {
-                write!(f, "not an FMU state of DualRotorCasing (bad magic number)")
+                write!(
+                    f,
+                    "not an FMU state of {MODEL_IDENTIFIER} (bad magic number)"
+                )
             }
             StateError::Version { found } => {
                 write!(

@@ -13,3 +13,7 @@ pub const MAX_RUB_STIFFNESS: f64 = 1e10;
 /// Shortest communication step (s): below it `1 / (beta h^2)` loses all precision and soon
 /// overflows.
 pub const MIN_STEP: f64 = 1e-12;
+
+/// The default internal step of the integrator and the default experiment's communication
+/// step (s), from the convergence study (`scripts/convergence.py`).
+pub const DEFAULT_STEP: f64 = 1e-4;

@@ -295,12 +295,10 @@ pub fn validate(s: &VarSpec, v: &Value) -> Result<(), ParamError> {
 /// The slot of an input's rate in [`Params::rates`].
 fn rate_slot(var: Var) -> Option<usize> {
     match var {
-        Var::Input(Input::Speed(r)) => Some(match r {
-            Rotor::Lp => 0,
-            Rotor::Hp => 1,
-        }),
-        Var::Input(Input::Unbalance(k)) => Some(2 + k),
-        _ => None,
+        Var::Input(Input::Speed(Rotor::Lp)) => Some(0),
+        Var::Input(Input::Speed(Rotor::Hp)) => Some(1),
+        Var::Input(Input::Unbalance(k)) => (k < DISCS).then_some(2 + k),
+        Var::Tunable(_) | Var::Fixed(_) | Var::Output(_) => None,
     }
 }
 

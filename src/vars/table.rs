@@ -1,256 +1,25 @@
-//! THE variable table of the FMU: names, value references, types, causality, variability,
-//! units and start values. `build.rs` renders `modelDescription.xml` and the GUID from it; the
-//! FMI layer dispatches get/set on it. Dependency-free apart from the geometry module (for the
-//! start values), so that `build.rs` can compile it too.
+//! THE variable table of the FMU: one entry per variable with its name, value reference,
+//! type, causality, variability, unit, range and start value. `build.rs` renders
+//! `modelDescription.xml` and the GUID from it; the FMI layer dispatches get/set on it.
+//! Dependency-free apart from the sibling modules that `build.rs` compiles too (the geometry
+//! for the start values, the limits, the value references and the ranges).
 //!
-//! Value-reference policy: value references are the position in this table, counted from 1.
-//! Append only: a new variable goes at the end; never reorder, rename or remove (importers and
-//! saved experiments refer to value references). The committed `modelDescription/` copy makes
-//! any change visible in review.
+//! Value references are explicit and stable (see [`super::vr`]): a new node, disc or bearing
+//! shifts no other variable's reference. The order of the entries is that of
+//! `<ModelVariables>`, whose 1-based indices `<ModelStructure>` uses; new variables go at the
+//! end of their group. The committed `modelDescription/` copy makes any change visible in
+//! review.
 
 use super::geometry::Geometry;
+use super::limits::DEFAULT_STEP;
 use super::value::Value;
+use super::vr::value_reference;
 
-/// Sizes of the interface, fixed by the default geometry; a user geometry must match them.
-pub const LP_NODES: usize = 14;
-pub const HP_NODES: usize = 7;
-pub const CASING_NODES: usize = 16;
-pub const DISCS: usize = 4;
-pub const BEARINGS: usize = 6;
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Causality {
-    Parameter,
-    Input,
-    Output,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Variability {
-    Fixed,
-    Tunable,
-    Continuous,
-    Discrete,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Type {
-    Real,
-    Integer,
-    Boolean,
-    String,
-    /// An enumeration declared in `<TypeDefinitions>`, accessed as Integer.
-    Enumeration(&'static str),
-}
-
-impl Type {
-    /// Whether a value is of this type (enumerations take integers).
-    pub fn accepts(self, v: &Value) -> bool {
-        matches!(
-            (self, v),
-            (Type::Real, Value::Real(_))
-                | (Type::Integer | Type::Enumeration(_), Value::Integer(_))
-                | (Type::Boolean, Value::Boolean(_))
-                | (Type::String, Value::Str(_))
-        )
-    }
-
-    /// The zero of this type: the value of a variable without a start value.
-    pub fn zero(self) -> Value {
-        match self {
-            Type::Real => Value::Real(0.0),
-            Type::Integer | Type::Enumeration(_) => Value::Integer(0),
-            Type::Boolean => Value::Boolean(false),
-            Type::String => Value::Str(String::new()),
-        }
-    }
-}
-
-/// The enumeration types: (name, [(item name, value, description)]).
-#[allow(clippy::type_complexity)]
-pub const ENUMERATIONS: &[(&str, &[(&str, i32, &str)])] = &[
-    (
-        "CasingModel",
-        &[
-            ("beam", 1, "15-element Timoshenko beam casing on two mounts"),
-            (
-                "point_mass",
-                2,
-                "one lumped mass at the rub plane; rotor bearings to ground",
-            ),
-        ],
-    ),
-    (
-        "TorsionBoundary",
-        &[
-            (
-                "drive_clamped",
-                1,
-                "torsion held at each rotor's turbine disc",
-            ),
-            ("free_free", 2, "free-free torsion with inertia relief"),
-        ],
-    ),
-];
-
-/// A rotor.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Rotor {
-    Lp,
-    Hp,
-}
-
-/// Which structure a node output belongs to.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Part {
-    Lp,
-    Hp,
-    Casing,
-}
-
-/// A node or disc quantity.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Comp {
-    /// Lateral displacement x (m).
-    Ux,
-    Uy,
-    /// Torsional twist (rad).
-    Rz,
-    /// Lateral acceleration x (m/s2).
-    Ax,
-    Ay,
-}
-
-/// x or y.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Axis {
-    X,
-    Y,
-}
-
-/// What a variable means: the key of the get/set dispatch, grouped the way the FMU treats
-/// variables (an input, a tunable or a fixed parameter, an output). Indices are 0-based.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Var {
-    Input(Input),
-    Tunable(Tunable),
-    Fixed(Fixed),
-    Output(Output),
-}
-
-/// The inputs: continuous, with derivatives from fmi2SetRealInputDerivatives.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Input {
-    Speed(Rotor),
-    Unbalance(usize),
-}
-
-/// The tunable parameters: the rub law, settable between communication steps.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Tunable {
-    RubEnabled,
-    RubStiffness,
-    RubFriction,
-    RubClearance,
-    RubOffset(Axis),
-    RubRegularisation,
-}
-
-/// The fixed parameters: settable only before initialization.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Fixed {
-    UnbalancePhase(usize),
-    BearingStiffness(usize, Axis),
-    BearingDamping(usize, Axis),
-    RayleighAlpha,
-    RayleighBeta,
-    SolverStep,
-    SolverHhtAlpha,
-    SolverStartSteady,
-    CasingModel,
-    TorsionBoundary,
-    Geometry,
-}
-
-/// The outputs, computed from the simulation's state.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Output {
-    Node(Part, usize, Comp),
-    Disc(usize, Comp),
-    RubPenetration,
-    RubNormalForce,
-    RubFrictionForce,
-    RubDiscForce(Axis),
-    RubContact,
-    RubSlidingVelocity,
-    BearingForce(usize, Axis),
-    RubTorque(Rotor),
-    DriveTorque(Rotor),
-    Angle(Rotor),
-    VibrationEnergy,
-}
-
-#[derive(Debug, Clone, PartialEq)]
-pub struct VarSpec {
-    pub name: String,
-    /// Position in the table (and in `<ModelVariables>`), from 0.
-    pub index: usize,
-    /// Value reference (1-based position in the table).
-    pub vr: u32,
-    pub var: Var,
-    pub ty: Type,
-    pub causality: Causality,
-    pub variability: Variability,
-    /// `Some` for parameters and inputs; outputs are calculated.
-    pub start: Option<Value>,
-    pub unit: Option<&'static str>,
-    pub display_unit: Option<&'static str>,
-    pub description: String,
-}
-
-/// Unit definitions: (name, SI base-unit exponents kg, m, s, A, K, mol, cd, rad, display units
-/// (name, factor)).
-pub type UnitDef = (&'static str, [i32; 8], &'static [(&'static str, f64)]);
-
-pub const UNITS: &[UnitDef] = &[
-    ("m", [0, 1, 0, 0, 0, 0, 0, 0], &[("um", 1e6), ("mm", 1e3)]),
-    ("m/s", [0, 1, -1, 0, 0, 0, 0, 0], &[]),
-    ("m/s2", [0, 1, -2, 0, 0, 0, 0, 0], &[("g", 1.0 / 9.80665)]),
-    (
-        "rad",
-        [0, 0, 0, 0, 0, 0, 0, 1],
-        &[("deg", 57.29577951308232)],
-    ),
-    (
-        "rad/s",
-        [0, 0, -1, 0, 0, 0, 0, 1],
-        &[("rpm", 9.549296585513721)],
-    ),
-    ("s", [0, 0, 1, 0, 0, 0, 0, 0], &[("ms", 1e3)]),
-    ("1/s", [0, 0, -1, 0, 0, 0, 0, 0], &[]),
-    ("N", [1, 1, -2, 0, 0, 0, 0, 0], &[]),
-    ("N/m", [1, 0, -2, 0, 0, 0, 0, 0], &[("N/um", 1e-6)]),
-    ("N.s/m", [1, 0, -1, 0, 0, 0, 0, 0], &[]),
-    ("N.m", [1, 2, -2, 0, 0, 0, 0, 0], &[]),
-    ("kg.m", [1, 1, 0, 0, 0, 0, 0, 0], &[("g.mm", 1e6)]),
-    ("J", [1, 2, -2, 0, 0, 0, 0, 0], &[]),
-];
-
-/// Log categories: (name, description).
-pub const LOG_CATEGORIES: &[(&str, &str)] = &[
-    ("logStatusError", "errors: a call failed (always logged)"),
-    (
-        "logStatusWarning",
-        "warnings: a call succeeded with a caveat",
-    ),
-    ("logStatusDiscard", "steps refused with fmi2Discard"),
-    ("logEvents", "contact onset and release, refactorisations"),
-    ("logAll", "every category"),
-];
-
-/// Default experiment: start, stop, tolerance-free fixed communication step.
-pub const DEFAULT_STOP_TIME: f64 = 1.0;
-pub const DEFAULT_STEP_SIZE: f64 = 1e-4;
+pub use super::spec::{
+    Axis, BEARINGS, CASING_NODES, Causality, Comp, DEFAULT_STOP_TIME, DISCS, ENUMERATIONS, Fixed,
+    HP_NODES, INTERFACE, Input, LOG_CATEGORIES, LP_NODES, MODEL_IDENTIFIER, Output, Part, Rotor,
+    Sizes, Tunable, Type, UNITS, UnitDef, Var, VarSpec, Variability,
+};
 
 struct Builder {
     vars: Vec<VarSpec>,
@@ -271,7 +40,7 @@ impl Builder {
         description: String,
     ) {
         let index = self.vars.len();
-        let vr = index as u32 + 1;
+        let vr = value_reference(var);
         self.vars.push(VarSpec {
             name,
             index,
@@ -343,8 +112,9 @@ fn axis_name(a: Axis) -> &'static str {
     }
 }
 
-/// The whole table, start values from `g` (the default geometry).
-pub fn table(g: &Geometry) -> Vec<VarSpec> {
+/// The whole table for an interface of these sizes, start values from `g` (the default
+/// geometry; items beyond its sizes start at zero).
+pub fn table(g: &Geometry, sizes: &Sizes) -> Vec<VarSpec> {
     let mut b = Builder { vars: Vec::new() };
     let rub = g.rub.as_ref();
     let r = |f: fn(&super::geometry::RubSpec) -> f64, default: f64| rub.map_or(default, f);
@@ -374,7 +144,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
             what.to_string(),
         );
     }
-    for k in 0..DISCS {
+    for k in 0..sizes.discs {
         let start = g.discs.get(k).map_or(0.0, |d| d.unbalance_kg_m);
         b.push(
             format!("disc[{}].unbalance", k + 1),
@@ -461,7 +231,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
     );
 
     // Fixed structural parameters.
-    for k in 0..DISCS {
+    for k in 0..sizes.discs {
         let start = g.discs.get(k).map_or(0.0, |d| d.unbalance_phase_rad);
         b.param(
             &format!("disc[{}].unbalance_phase", k + 1),
@@ -476,7 +246,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
             ),
         );
     }
-    for j in 0..BEARINGS {
+    for j in 0..sizes.bearings {
         let br = g.bearings.get(j);
         let name = br.map_or(String::new(), |x| x.name.clone());
         for a in [Axis::X, Axis::Y] {
@@ -542,7 +312,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
         "solver.step",
         Var::Fixed(Fixed::SolverStep),
         false,
-        crate_default_step(),
+        DEFAULT_STEP,
         Some("s"),
         Some("ms"),
         "largest internal step of the implicit integrator",
@@ -608,7 +378,10 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
     );
 
     // Outputs.
-    for (part, prefix, nodes) in [(Part::Lp, "lp", LP_NODES), (Part::Hp, "hp", HP_NODES)] {
+    for (part, prefix, nodes) in [
+        (Part::Lp, "lp", sizes.lp_nodes),
+        (Part::Hp, "hp", sizes.hp_nodes),
+    ] {
         for i in 0..nodes {
             for (c, s, unit, du, what) in [
                 (Comp::Ux, "ux", "m", Some("um"), "lateral displacement x"),
@@ -631,7 +404,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
             }
         }
     }
-    for i in 0..CASING_NODES {
+    for i in 0..sizes.casing_nodes {
         for (c, s, unit, du, what) in [
             (Comp::Ux, "ux", "m", Some("um"), "displacement x"),
             (Comp::Uy, "uy", "m", Some("um"), "displacement y"),
@@ -647,7 +420,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
             );
         }
     }
-    for k in 0..DISCS {
+    for k in 0..sizes.discs {
         for (c, s, unit, du) in [
             (Comp::Ux, "ux", "m", Some("um")),
             (Comp::Uy, "uy", "m", Some("um")),
@@ -715,7 +488,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
         None,
         "sliding velocity of the disc rim on the casing".into(),
     );
-    for j in 0..BEARINGS {
+    for j in 0..sizes.bearings {
         for a in [Axis::X, Axis::Y] {
             b.out(
                 format!("bearing[{}].f{}", j + 1, axis_name(a)),
@@ -765,9 +538,4 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
         "kinetic plus strain energy of the vibration, v^T M v / 2 + u^T K u / 2".into(),
     );
     b.vars
-}
-
-/// The default `solver.step` (s), from the convergence study.
-pub const fn crate_default_step() -> f64 {
-    1e-4
 }
