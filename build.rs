@@ -16,6 +16,10 @@ mod geometry;
 mod limits;
 
 #[allow(dead_code, clippy::all)]
+#[path = "src/vars/ranges.rs"]
+mod ranges;
+
+#[allow(dead_code, clippy::all)]
 #[path = "src/vars/spec.rs"]
 mod spec;
 
@@ -50,6 +54,7 @@ fn main() {
     for f in [
         "build.rs",
         "src/sim/limits.rs",
+        "src/vars/ranges.rs",
         "src/vars/spec.rs",
         "src/vars/table.rs",
         "src/vars/value.rs",
@@ -92,6 +97,30 @@ fn check(vars: &[VarSpec]) {
         }
         if let Some(Value::Real(x)) = &v.start {
             assert!(x.is_finite(), "{}: start value {x} is not finite", v.name);
+        }
+        // Every Real parameter and input declares its range, and starts inside it.
+        let settable_real = v.ty == Type::Real && v.causality != Causality::Output;
+        match (settable_real, v.range, &v.start) {
+            (true, Some((min, max)), Some(Value::Real(x))) => {
+                assert!(
+                    min.is_finite() && max.is_finite() && min <= max,
+                    "{}: range [{min}, {max}]",
+                    v.name
+                );
+                assert!(
+                    (min..=max).contains(x),
+                    "{}: start {x} outside [{min}, {max}]",
+                    v.name
+                );
+            }
+            (false, None, _) => {}
+            (true, ..) => panic!(
+                "{}: a Real parameter or input needs a range and a start",
+                v.name
+            ),
+            (false, Some(_), _) => {
+                panic!("{}: only Real parameters and inputs have a range", v.name)
+            }
         }
         if let Some(u) = v.unit {
             let def = table::UNITS.iter().find(|d| d.0 == u);
@@ -314,6 +343,11 @@ fn scalar_variable(w: &mut W, v: &VarSpec) -> io::Result<()> {
             }
             if let Some(du) = v.display_unit {
                 attrs.push(("displayUnit", du));
+            }
+            let range = v.range.map(|(min, max)| (real(min), real(max)));
+            if let Some((min, max)) = &range {
+                attrs.push(("min", min.as_str()));
+                attrs.push(("max", max.as_str()));
             }
             if let Some(s) = &start {
                 attrs.push(("start", s.as_str()));

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="DualRotorCasing" guid="{1834eaa4-9de1-7b6f-f695-2894db9a4e04}" description="Rub-impact dynamics of a dual-rotor aero-engine (LP and HP Timoshenko-beam rotors on bearings) with its casing: spool speeds and disc unbalances in; node, disc, bearing and rub responses out" generationTool="DualRotorCasing build.rs" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="DualRotorCasing" guid="{f321cc7c-b2bb-d549-8c04-502b780ab307}" description="Rub-impact dynamics of a dual-rotor aero-engine (LP and HP Timoshenko-beam rotors on bearings) with its casing: spool speeds and disc unbalances in; node, disc, bearing and rub responses out" generationTool="DualRotorCasing build.rs" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="DualRotorCasing" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -75,27 +75,27 @@
   <ModelVariables>
     <!-- Index 1 -->
     <ScalarVariable name="lp.speed" valueReference="1" description="LP spool speed about +z, &gt;= 0 (the LP spin defines +z)" causality="input" variability="continuous">
-      <Real unit="rad/s" displayUnit="rpm" start="0.0"/>
+      <Real unit="rad/s" displayUnit="rpm" min="0.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
     <!-- Index 2 -->
     <ScalarVariable name="hp.speed" valueReference="2" description="HP spool speed about +z (negative: counter-rotation)" causality="input" variability="continuous">
-      <Real unit="rad/s" displayUnit="rpm" start="0.0"/>
+      <Real unit="rad/s" displayUnit="rpm" min="-10000.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
     <!-- Index 3 -->
     <ScalarVariable name="disc[1].unbalance" valueReference="11" description="unbalance m e of disc 1 (disc1 LP compressor)" causality="input" variability="continuous">
-      <Real unit="kg.m" start="0.000156"/>
+      <Real unit="kg.m" min="0.0" max="1.0" start="0.000156"/>
     </ScalarVariable>
     <!-- Index 4 -->
     <ScalarVariable name="disc[2].unbalance" valueReference="12" description="unbalance m e of disc 2 (disc2 LP turbine)" causality="input" variability="continuous">
-      <Real unit="kg.m" start="0.000156"/>
+      <Real unit="kg.m" min="0.0" max="1.0" start="0.000156"/>
     </ScalarVariable>
     <!-- Index 5 -->
     <ScalarVariable name="disc[3].unbalance" valueReference="13" description="unbalance m e of disc 3 (disc3 HP compressor)" causality="input" variability="continuous">
-      <Real unit="kg.m" start="0.000156"/>
+      <Real unit="kg.m" min="0.0" max="1.0" start="0.000156"/>
     </ScalarVariable>
     <!-- Index 6 -->
     <ScalarVariable name="disc[4].unbalance" valueReference="14" description="unbalance m e of disc 4 (disc4 HP turbine)" causality="input" variability="continuous">
-      <Real unit="kg.m" start="0.000156"/>
+      <Real unit="kg.m" min="0.0" max="1.0" start="0.000156"/>
     </ScalarVariable>
     <!-- Index 7 -->
     <ScalarVariable name="rub.enabled" valueReference="100" description="rub law between disc 1 and the casing on or off" causality="parameter" variability="tunable">
@@ -103,155 +103,155 @@
     </ScalarVariable>
     <!-- Index 8 -->
     <ScalarVariable name="rub.stiffness" valueReference="101" description="contact stiffness k_r" causality="parameter" variability="tunable">
-      <Real unit="N/m" start="8000000.0"/>
+      <Real unit="N/m" min="0.0" max="10000000000.0" start="8000000.0"/>
     </ScalarVariable>
     <!-- Index 9 -->
     <ScalarVariable name="rub.friction" valueReference="102" description="Coulomb friction coefficient mu" causality="parameter" variability="tunable">
-      <Real start="0.3"/>
+      <Real min="0.0" max="2.0" start="0.3"/>
     </ScalarVariable>
     <!-- Index 10 -->
     <ScalarVariable name="rub.clearance" valueReference="103" description="minimum gap c = R_c - R_d - e" causality="parameter" variability="tunable">
-      <Real unit="m" displayUnit="um" start="0.0001"/>
+      <Real unit="m" displayUnit="um" min="1e-7" max="0.01" start="0.0001"/>
     </ScalarVariable>
     <!-- Index 11 -->
     <ScalarVariable name="rub.casing_offset_x" valueReference="104" description="casing centre offset x_m" causality="parameter" variability="tunable">
-      <Real unit="m" displayUnit="um" start="8e-5"/>
+      <Real unit="m" displayUnit="um" min="-0.01" max="0.01" start="8e-5"/>
     </ScalarVariable>
     <!-- Index 12 -->
     <ScalarVariable name="rub.casing_offset_y" valueReference="105" description="casing centre offset y_m" causality="parameter" variability="tunable">
-      <Real unit="m" displayUnit="um" start="0.0"/>
+      <Real unit="m" displayUnit="um" min="-0.01" max="0.01" start="0.0"/>
     </ScalarVariable>
     <!-- Index 13 -->
     <ScalarVariable name="rub.friction_regularisation" valueReference="106" description="velocity scale v_eps of the friction sign v / sqrt(v^2 + v_eps^2)" causality="parameter" variability="tunable">
-      <Real unit="m/s" start="0.01"/>
+      <Real unit="m/s" min="1e-6" max="10.0" start="0.01"/>
     </ScalarVariable>
     <!-- Index 14 -->
     <ScalarVariable name="disc[1].unbalance_phase" valueReference="301" description="phase of disc 1&apos;s unbalance relative to its spool angle" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-6.283185307179586" max="6.283185307179586" start="0.0"/>
     </ScalarVariable>
     <!-- Index 15 -->
     <ScalarVariable name="disc[2].unbalance_phase" valueReference="302" description="phase of disc 2&apos;s unbalance relative to its spool angle" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-6.283185307179586" max="6.283185307179586" start="0.0"/>
     </ScalarVariable>
     <!-- Index 16 -->
     <ScalarVariable name="disc[3].unbalance_phase" valueReference="303" description="phase of disc 3&apos;s unbalance relative to its spool angle" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-6.283185307179586" max="6.283185307179586" start="0.0"/>
     </ScalarVariable>
     <!-- Index 17 -->
     <ScalarVariable name="disc[4].unbalance_phase" valueReference="304" description="phase of disc 4&apos;s unbalance relative to its spool angle" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-6.283185307179586" max="6.283185307179586" start="0.0"/>
     </ScalarVariable>
     <!-- Index 18 -->
     <ScalarVariable name="bearing[1].kxx" valueReference="410" description="stiffness of bearing 1 (b1) in x" causality="parameter" variability="fixed">
-      <Real unit="N/m" start="11414489.020195402"/>
+      <Real unit="N/m" min="1000.0" max="10000000000.0" start="11414489.020195402"/>
     </ScalarVariable>
     <!-- Index 19 -->
     <ScalarVariable name="bearing[1].kyy" valueReference="411" description="stiffness of bearing 1 (b1) in y" causality="parameter" variability="fixed">
-      <Real unit="N/m" start="11414489.020195402"/>
+      <Real unit="N/m" min="1000.0" max="10000000000.0" start="11414489.020195402"/>
     </ScalarVariable>
     <!-- Index 20 -->
     <ScalarVariable name="bearing[1].cxx" valueReference="412" description="damping of bearing 1 (b1) in x" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" start="3000.0"/>
+      <Real unit="N.s/m" min="0.0" max="1000000.0" start="3000.0"/>
     </ScalarVariable>
     <!-- Index 21 -->
     <ScalarVariable name="bearing[1].cyy" valueReference="413" description="damping of bearing 1 (b1) in y" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" start="3000.0"/>
+      <Real unit="N.s/m" min="0.0" max="1000000.0" start="3000.0"/>
     </ScalarVariable>
     <!-- Index 22 -->
     <ScalarVariable name="bearing[2].kxx" valueReference="420" description="stiffness of bearing 2 (b2) in x" causality="parameter" variability="fixed">
-      <Real unit="N/m" start="12754827.995359931"/>
+      <Real unit="N/m" min="1000.0" max="10000000000.0" start="12754827.995359931"/>
     </ScalarVariable>
     <!-- Index 23 -->
     <ScalarVariable name="bearing[2].kyy" valueReference="421" description="stiffness of bearing 2 (b2) in y" causality="parameter" variability="fixed">
-      <Real unit="N/m" start="12754827.995359931"/>
+      <Real unit="N/m" min="1000.0" max="10000000000.0" start="12754827.995359931"/>
     </ScalarVariable>
     <!-- Index 24 -->
     <ScalarVariable name="bearing[2].cxx" valueReference="422" description="damping of bearing 2 (b2) in x" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" start="500.0"/>
+      <Real unit="N.s/m" min="0.0" max="1000000.0" start="500.0"/>
     </ScalarVariable>
     <!-- Index 25 -->
     <ScalarVariable name="bearing[2].cyy" valueReference="423" description="damping of bearing 2 (b2) in y" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" start="500.0"/>
+      <Real unit="N.s/m" min="0.0" max="1000000.0" start="500.0"/>
     </ScalarVariable>
     <!-- Index 26 -->
     <ScalarVariable name="bearing[3].kxx" valueReference="430" description="stiffness of bearing 3 (b3) in x" causality="parameter" variability="fixed">
-      <Real unit="N/m" start="10681971.802126382"/>
+      <Real unit="N/m" min="1000.0" max="10000000000.0" start="10681971.802126382"/>
     </ScalarVariable>
     <!-- Index 27 -->
     <ScalarVariable name="bearing[3].kyy" valueReference="431" description="stiffness of bearing 3 (b3) in y" causality="parameter" variability="fixed">
-      <Real unit="N/m" start="10681971.802126382"/>
+      <Real unit="N/m" min="1000.0" max="10000000000.0" start="10681971.802126382"/>
     </ScalarVariable>
     <!-- Index 28 -->
     <ScalarVariable name="bearing[3].cxx" valueReference="432" description="damping of bearing 3 (b3) in x" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" start="500.0"/>
+      <Real unit="N.s/m" min="0.0" max="1000000.0" start="500.0"/>
     </ScalarVariable>
     <!-- Index 29 -->
     <ScalarVariable name="bearing[3].cyy" valueReference="433" description="damping of bearing 3 (b3) in y" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" start="500.0"/>
+      <Real unit="N.s/m" min="0.0" max="1000000.0" start="500.0"/>
     </ScalarVariable>
     <!-- Index 30 -->
     <ScalarVariable name="bearing[4].kxx" valueReference="440" description="stiffness of bearing 4 (b4) in x" causality="parameter" variability="fixed">
-      <Real unit="N/m" start="60963654.66440683"/>
+      <Real unit="N/m" min="1000.0" max="10000000000.0" start="60963654.66440683"/>
     </ScalarVariable>
     <!-- Index 31 -->
     <ScalarVariable name="bearing[4].kyy" valueReference="441" description="stiffness of bearing 4 (b4) in y" causality="parameter" variability="fixed">
-      <Real unit="N/m" start="60963654.66440683"/>
+      <Real unit="N/m" min="1000.0" max="10000000000.0" start="60963654.66440683"/>
     </ScalarVariable>
     <!-- Index 32 -->
     <ScalarVariable name="bearing[4].cxx" valueReference="442" description="damping of bearing 4 (b4) in x" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" start="500.0"/>
+      <Real unit="N.s/m" min="0.0" max="1000000.0" start="500.0"/>
     </ScalarVariable>
     <!-- Index 33 -->
     <ScalarVariable name="bearing[4].cyy" valueReference="443" description="damping of bearing 4 (b4) in y" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" start="500.0"/>
+      <Real unit="N.s/m" min="0.0" max="1000000.0" start="500.0"/>
     </ScalarVariable>
     <!-- Index 34 -->
     <ScalarVariable name="bearing[5].kxx" valueReference="450" description="stiffness of bearing 5 (b5) in x" causality="parameter" variability="fixed">
-      <Real unit="N/m" start="119223091.32062668"/>
+      <Real unit="N/m" min="1000.0" max="10000000000.0" start="119223091.32062668"/>
     </ScalarVariable>
     <!-- Index 35 -->
     <ScalarVariable name="bearing[5].kyy" valueReference="451" description="stiffness of bearing 5 (b5) in y" causality="parameter" variability="fixed">
-      <Real unit="N/m" start="119223091.32062668"/>
+      <Real unit="N/m" min="1000.0" max="10000000000.0" start="119223091.32062668"/>
     </ScalarVariable>
     <!-- Index 36 -->
     <ScalarVariable name="bearing[5].cxx" valueReference="452" description="damping of bearing 5 (b5) in x" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" start="2000.0"/>
+      <Real unit="N.s/m" min="0.0" max="1000000.0" start="2000.0"/>
     </ScalarVariable>
     <!-- Index 37 -->
     <ScalarVariable name="bearing[5].cyy" valueReference="453" description="damping of bearing 5 (b5) in y" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" start="2000.0"/>
+      <Real unit="N.s/m" min="0.0" max="1000000.0" start="2000.0"/>
     </ScalarVariable>
     <!-- Index 38 -->
     <ScalarVariable name="bearing[6].kxx" valueReference="460" description="stiffness of bearing 6 (b6) in x" causality="parameter" variability="fixed">
-      <Real unit="N/m" start="119223091.32062668"/>
+      <Real unit="N/m" min="1000.0" max="10000000000.0" start="119223091.32062668"/>
     </ScalarVariable>
     <!-- Index 39 -->
     <ScalarVariable name="bearing[6].kyy" valueReference="461" description="stiffness of bearing 6 (b6) in y" causality="parameter" variability="fixed">
-      <Real unit="N/m" start="119223091.32062668"/>
+      <Real unit="N/m" min="1000.0" max="10000000000.0" start="119223091.32062668"/>
     </ScalarVariable>
     <!-- Index 40 -->
     <ScalarVariable name="bearing[6].cxx" valueReference="462" description="damping of bearing 6 (b6) in x" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" start="2000.0"/>
+      <Real unit="N.s/m" min="0.0" max="1000000.0" start="2000.0"/>
     </ScalarVariable>
     <!-- Index 41 -->
     <ScalarVariable name="bearing[6].cyy" valueReference="463" description="damping of bearing 6 (b6) in y" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" start="2000.0"/>
+      <Real unit="N.s/m" min="0.0" max="1000000.0" start="2000.0"/>
     </ScalarVariable>
     <!-- Index 42 -->
     <ScalarVariable name="damping.alpha" valueReference="200" description="Rayleigh damping alpha (C += alpha M)" causality="parameter" variability="fixed">
-      <Real unit="1/s" start="7.877426355269929"/>
+      <Real unit="1/s" min="0.0" max="1000.0" start="7.877426355269929"/>
     </ScalarVariable>
     <!-- Index 43 -->
     <ScalarVariable name="damping.beta" valueReference="201" description="Rayleigh damping beta (C += beta K)" causality="parameter" variability="fixed">
-      <Real unit="s" start="1.9003575294554668e-5"/>
+      <Real unit="s" min="0.0" max="0.01" start="1.9003575294554668e-5"/>
     </ScalarVariable>
     <!-- Index 44 -->
     <ScalarVariable name="solver.step" valueReference="202" description="largest internal step of the implicit integrator" causality="parameter" variability="fixed">
-      <Real unit="s" displayUnit="ms" start="0.0001"/>
+      <Real unit="s" displayUnit="ms" min="1e-6" max="0.01" start="0.0001"/>
     </ScalarVariable>
     <!-- Index 45 -->
     <ScalarVariable name="solver.hht_alpha" valueReference="203" description="HHT alpha in [-1/3, 0]; 0 = Newmark average acceleration" causality="parameter" variability="fixed">
-      <Real start="0.0"/>
+      <Real min="-0.3333333333333333" max="0.0" start="0.0"/>
     </ScalarVariable>
     <!-- Index 46 -->
     <ScalarVariable name="solver.start_steady" valueReference="204" description="start from the linear steady unbalance response instead of rest" causality="parameter" variability="fixed">

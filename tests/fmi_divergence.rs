@@ -105,7 +105,7 @@ fn absurd_values_are_refused_when_set_with_the_range_in_the_message() {
         (
             "solver.step",
             1e-300,
-            &["`solver.step` = 1e-300", "[1e-12, 0.01] s"],
+            &["`solver.step` = 1e-300", "[1e-6, 0.01] s"],
         ),
         ("rub.clearance", -1e-4, &["`rub.clearance` = -1e-4", "> 0"]),
     ];

@@ -101,6 +101,30 @@ fn matches_the_table() {
     }
 }
 
+/// Every Real parameter and input declares `min` and `max`, the range its setter enforces,
+/// with the start value inside; nothing else does.
+#[test]
+fn real_parameters_and_inputs_declare_their_range() {
+    let root = parse(MODEL_DESCRIPTION);
+    let svs = root
+        .child("ModelVariables")
+        .children_named("ScalarVariable");
+    let number = |e: &Elem, a: &str| e.attr(a).map(|x| x.parse::<f64>().expect(a));
+    for (sv, t) in svs.iter().zip(vars::variables()) {
+        let ty = &sv.children[0];
+        let settable = sv.attr("causality") != Some("output");
+        let (min, max) = (number(ty, "min"), number(ty, "max"));
+        if ty.name == "Real" && settable {
+            let (lo, hi) = (min.expect(&t.name), max.expect(&t.name));
+            assert_eq!(Some((lo, hi)), t.range, "{}", t.name);
+            let start = number(ty, "start").unwrap();
+            assert!(lo <= start && start <= hi, "{}: start {start}", t.name);
+        } else {
+            assert_eq!((min, max), (None, None), "{}", t.name);
+        }
+    }
+}
+
 // ---- FMI 2.0 rules --------------------------------------------------------------------------
 
 #[test]

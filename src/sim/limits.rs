@@ -17,3 +17,8 @@ pub const MIN_STEP: f64 = 1e-12;
 /// The default internal step of the integrator and the default experiment's communication
 /// step (s), from the convergence study (`scripts/convergence.py`).
 pub const DEFAULT_STEP: f64 = 1e-4;
+
+/// The range of the HHT-alpha parameter in which the method is unconditionally stable and
+/// second-order accurate (Hilber, Hughes and Taylor 1977); 0 is Newmark's average acceleration.
+pub const HHT_ALPHA_MIN: f64 = -1.0 / 3.0;
+pub const HHT_ALPHA_MAX: f64 = 0.0;

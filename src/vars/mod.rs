@@ -9,6 +9,7 @@ pub use crate::sim::limits;
 pub mod access;
 pub mod config;
 pub mod params;
+pub mod ranges;
 pub mod spec;
 pub mod table;
 pub mod value;

@@ -10,7 +10,7 @@ use super::table::{
 };
 use super::value::{Number, Value};
 use super::{by_vr, spec_of, variables};
-use crate::sim::{MAX_RUB_STIFFNESS, MAX_SPEED, MIN_STEP};
+use crate::sim::limits::MAX_SPEED;
 
 /// When a value is set, as far as settability goes (FMI 2.0 section 4.2.4 and table 2.2.7).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -62,8 +62,6 @@ pub enum Reason {
         unit: Option<&'static str>,
         note: Option<String>,
     },
-    Negative,
-    NotPositive,
     /// An integer that is no item of the enumeration.
     NotAnItem {
         ty: &'static str,
@@ -92,8 +90,6 @@ impl fmt::Display for Reason {
                 }
                 Ok(())
             }
-            Reason::Negative => write!(f, "must be >= 0"),
-            Reason::NotPositive => write!(f, "must be > 0"),
             Reason::NotAnItem { ty } => {
                 write!(f, "must be one of")?;
                 let items = ENUMERATIONS
@@ -187,89 +183,95 @@ fn max_rpm() -> f64 {
     (MAX_SPEED * 30.0 / std::f64::consts::PI).round()
 }
 
-/// What is wrong with `v` for the parameter or input `s`, if anything.
-fn reason(s: &VarSpec, v: &Value) -> Option<Reason> {
-    let range = |min: f64, max: f64, note: Option<String>| Reason::OutOfRange {
-        min,
-        max,
-        unit: s.unit,
-        note,
+/// What a variable's range stands for, in a refusal's message.
+fn note(var: Var) -> Option<String> {
+    let text = match var {
+        Var::Input(i) => match i {
+            Input::Speed(Rotor::Lp) => {
+                return Some(format!(
+                    "the LP speed defines +z; up to {} rev/min",
+                    max_rpm()
+                ));
+            }
+            Input::Speed(Rotor::Hp) => {
+                return Some(format!(
+                    "+-{} rev/min; negative: counter-rotation",
+                    max_rpm()
+                ));
+            }
+            Input::Unbalance(_) => "the direction is the unbalance phase",
+        },
+        Var::Tunable(t) => match t {
+            Tunable::RubEnabled => return None,
+            Tunable::RubStiffness => {
+                "rubbing contacts: about 1e6 to 1e9 N/m; the paper's Table 2: 8e6 N/m"
+            }
+            Tunable::RubFriction => "dry metal pairs: about 0.1 to 1; the paper's Table 2: 0.3",
+            Tunable::RubClearance => "a gap > 0, from 0.1 um to 1 cm; the paper's Table 2: 1e-4 m",
+            Tunable::RubOffset(_) => "the paper's Table 2: 8e-5 m in x",
+            Tunable::RubRegularisation => "a velocity scale > 0 well below the rim speed",
+        },
+        Var::Fixed(f) => match f {
+            Fixed::UnbalancePhase(_) => "one turn either way",
+            Fixed::BearingStiffness(..) => "bearings and mounts: about 1e6 to 1e9 N/m",
+            Fixed::BearingDamping(..) => "bearing dampers: about 1e2 to 1e5 N s/m",
+            Fixed::RayleighAlpha | Fixed::RayleighBeta => {
+                "the defaults give 2 % of critical damping at 35 Hz and at 300 Hz"
+            }
+            Fixed::SolverStep => "default 1e-4 s, from the convergence study",
+            Fixed::SolverHhtAlpha => "HHT alpha: -1/3 to 0; 0 is Newmark's average acceleration",
+            Fixed::SolverStartSteady
+            | Fixed::CasingModel
+            | Fixed::TorsionBoundary
+            | Fixed::Geometry => return None,
+        },
+        Var::Output(_) => return None,
     };
-    if let Value::Real(x) = v
-        && !x.is_finite()
-    {
-        return Some(Reason::NotFinite);
+    Some(text.into())
+}
+
+/// What is wrong with `v`, of the right type, for the parameter or input `s`, if anything.
+fn reason(s: &VarSpec, v: &Value) -> Option<Reason> {
+    if let Value::Real(x) = v {
+        if !x.is_finite() {
+            return Some(Reason::NotFinite);
+        }
+        if let Some((min, max)) = s.range
+            && !(min..=max).contains(x)
+        {
+            return Some(Reason::OutOfRange {
+                min,
+                max,
+                unit: s.unit,
+                note: note(s.var),
+            });
+        }
     }
-    let x = v.real().unwrap_or(0.0);
-    let outside = |min: f64, max: f64| !(min..=max).contains(&x);
-    let enumeration = || match (s.ty, v) {
-        (Type::Enumeration(ty), Value::Integer(n)) => ENUMERATIONS
+    match (s.var, s.ty, v) {
+        (
+            Var::Fixed(Fixed::CasingModel | Fixed::TorsionBoundary),
+            Type::Enumeration(ty),
+            Value::Integer(n),
+        ) => ENUMERATIONS
             .iter()
             .find(|e| e.0 == ty)
             .is_none_or(|e| e.1.iter().all(|item| item.1 != *n))
             .then_some(Reason::NotAnItem { ty }),
-        _ => None,
-    };
-    match s.var {
-        Var::Input(Input::Speed(Rotor::Lp)) => outside(0.0, MAX_SPEED).then(|| {
-            range(
-                0.0,
-                MAX_SPEED,
-                Some(format!(
-                    "the LP speed defines +z; up to {} rev/min",
-                    max_rpm()
-                )),
-            )
-        }),
-        Var::Input(Input::Speed(Rotor::Hp)) => outside(-MAX_SPEED, MAX_SPEED).then(|| {
-            range(
-                -MAX_SPEED,
-                MAX_SPEED,
-                Some(format!(
-                    "+-{} rev/min; negative: counter-rotation",
-                    max_rpm()
-                )),
-            )
-        }),
-        Var::Input(Input::Unbalance(_)) => outside(0.0, 1.0).then(|| {
-            range(
-                0.0,
-                1.0,
-                Some("the direction is the unbalance phase".into()),
-            )
-        }),
-        Var::Tunable(t) => match t {
-            Tunable::RubStiffness => outside(0.0, MAX_RUB_STIFFNESS).then(|| {
-                range(
-                    0.0,
-                    MAX_RUB_STIFFNESS,
-                    Some(
-                        "rubbing contacts: about 1e6 to 1e9 N/m; the paper's Table 2: 8e6 N/m"
-                            .into(),
-                    ),
-                )
-            }),
-            Tunable::RubFriction => (x < 0.0).then_some(Reason::Negative),
-            Tunable::RubClearance | Tunable::RubRegularisation => {
-                (x <= 0.0).then_some(Reason::NotPositive)
-            }
-            Tunable::RubEnabled | Tunable::RubOffset(_) => None,
+        (Var::Fixed(Fixed::Geometry), _, Value::Str(x)) => x.is_empty().then_some(Reason::Empty),
+        (Var::Fixed(f), ..) => match f {
+            Fixed::UnbalancePhase(_)
+            | Fixed::BearingStiffness(..)
+            | Fixed::BearingDamping(..)
+            | Fixed::RayleighAlpha
+            | Fixed::RayleighBeta
+            | Fixed::SolverStep
+            | Fixed::SolverHhtAlpha
+            | Fixed::SolverStartSteady
+            | Fixed::CasingModel
+            | Fixed::TorsionBoundary
+            | Fixed::Geometry => None,
         },
-        Var::Fixed(f) => match f {
-            Fixed::BearingStiffness(..) => (x <= 0.0).then_some(Reason::NotPositive),
-            Fixed::BearingDamping(..) | Fixed::RayleighAlpha | Fixed::RayleighBeta => {
-                (x < 0.0).then_some(Reason::Negative)
-            }
-            Fixed::SolverStep => outside(MIN_STEP, 1e-2)
-                .then(|| range(MIN_STEP, 1e-2, Some("default 1e-4 s".into()))),
-            Fixed::SolverHhtAlpha => {
-                outside(-1.0 / 3.0, 0.0).then(|| range(-1.0 / 3.0, 0.0, Some("-1/3 to 0".into())))
-            }
-            Fixed::CasingModel | Fixed::TorsionBoundary => enumeration(),
-            Fixed::Geometry => matches!(v, Value::Str(x) if x.is_empty()).then_some(Reason::Empty),
-            Fixed::UnbalancePhase(_) | Fixed::SolverStartSteady => None,
-        },
-        Var::Output(_) => None,
+        (Var::Input(_) | Var::Tunable(_) | Var::Output(_), ..) => None,
     }
 }
 
@@ -523,7 +525,7 @@ mod tests {
             ParamError::Invalid {
                 reason: Reason::OutOfRange { max, .. },
                 ..
-            } if max == MAX_RUB_STIFFNESS
+            } if max == crate::sim::limits::MAX_RUB_STIFFNESS
         ));
         assert!(matches!(
             ok(&mut p, "disc[1].unbalance", f64::NAN),

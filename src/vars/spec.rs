@@ -220,6 +220,9 @@ pub struct VarSpec {
     pub start: Option<Value>,
     pub unit: Option<&'static str>,
     pub display_unit: Option<&'static str>,
+    /// `[min, max]` for Real parameters and inputs (`min`/`max` in the XML; the setter refuses
+    /// values outside), from [`super::ranges`].
+    pub range: Option<(f64, f64)>,
     pub description: String,
 }
 

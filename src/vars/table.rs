@@ -12,6 +12,7 @@
 
 use super::geometry::Geometry;
 use super::limits::DEFAULT_STEP;
+use super::ranges::range;
 use super::value::Value;
 use super::vr::value_reference;
 
@@ -52,6 +53,7 @@ impl Builder {
             start,
             unit,
             display_unit,
+            range: if ty == Type::Real { range(var) } else { None },
             description,
         });
     }

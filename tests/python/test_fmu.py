@@ -23,6 +23,23 @@ def test_validate(fmu):
     assert validate_fmu(fmu) == []
 
 
+def test_every_real_parameter_and_input_declares_min_and_max(fmu):
+    md = read_model_description(fmu)
+    reals = [v for v in md.modelVariables if v.type == "Real" and v.causality in ("parameter", "input")]
+    assert len(reals) > 40
+    for v in reals:
+        assert v.min is not None and v.max is not None, v.name
+        lo, hi = float(v.min), float(v.max)
+        assert lo <= float(v.start) <= hi, (v.name, lo, v.start, hi)
+    by_name = {v.name: v for v in reals}
+    assert float(by_name["damping.alpha"].max) == 1e3
+    assert float(by_name["bearing[1].kxx"].max) == 1e10
+    assert float(by_name["solver.step"].min) == 1e-6
+    # Nothing else declares a range.
+    others = [v.name for v in md.modelVariables if v not in reals and (v.min is not None or v.max is not None)]
+    assert others == []
+
+
 def test_output_interval_does_not_change_the_trajectory(fmu):
     # 1e-4 and 1e-3 run the same internal step h = 1e-4 s (n = 1 and 10 sub-steps); 3.3e-4 is
     # not a multiple of solver.step and runs n = ceil(3.3) = 4 sub-steps of 8.25e-5 s. The
