@@ -1,6 +1,8 @@
-//! The C types of the FMI 2.0 headers (fmi2TypesPlatform.h, fmi2FunctionTypes.h), by hand.
+//! The C types of the FMI 2.0 headers (fmi2TypesPlatform.h, fmi2FunctionTypes.h), by hand, in
+//! the C types of `libc` so that the signatures read like the header's.
 
-use std::ffi::{c_char, c_int, c_uint, c_void};
+pub use libc::size_t;
+use libc::{c_char, c_int, c_uint, c_void};
 
 pub type Fmi2Component = *mut c_void;
 pub type Fmi2ComponentEnvironment = *mut c_void;
@@ -41,7 +43,7 @@ pub const FMI2_TERMINATED: c_int = 3;
 pub type Fmi2CallbackLogger = Option<
     unsafe extern "C" fn(Fmi2ComponentEnvironment, Fmi2String, c_int, Fmi2String, Fmi2String, ...),
 >;
-pub type Fmi2CallbackAllocateMemory = Option<unsafe extern "C" fn(usize, usize) -> *mut c_void>;
+pub type Fmi2CallbackAllocateMemory = Option<unsafe extern "C" fn(size_t, size_t) -> *mut c_void>;
 pub type Fmi2CallbackFreeMemory = Option<unsafe extern "C" fn(*mut c_void)>;
 pub type Fmi2StepFinished = Option<unsafe extern "C" fn(Fmi2ComponentEnvironment, c_int)>;
 

@@ -17,7 +17,9 @@ mod persist;
 pub mod state;
 pub mod uri;
 
-use std::ffi::{CStr, CString, c_char, c_int, c_void};
+use std::ffi::{CStr, CString};
+
+use libc::{c_char, c_int, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
 use crate::vars::config::Resources;
@@ -256,7 +258,7 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: Fmi2Component) {
 pub unsafe extern "C" fn fmi2SetDebugLogging(
     c: Fmi2Component,
     logging_on: Fmi2Boolean,
-    n: usize,
+    n: size_t,
     categories: *const Fmi2String,
 ) -> Fmi2Status {
     unsafe {
@@ -370,7 +372,7 @@ unsafe fn get_values<T>(
     c: Fmi2Component,
     name: &str,
     vr: *const Fmi2ValueReference,
-    n: usize,
+    n: size_t,
     out: *mut T,
     conv: impl Fn(Value) -> Option<T>,
     want: &'static str,
@@ -392,7 +394,7 @@ unsafe fn set_values<T: Copy>(
     c: Fmi2Component,
     name: &str,
     vr: *const Fmi2ValueReference,
-    n: usize,
+    n: size_t,
     values: *const T,
     conv: impl Fn(T) -> Option<Value>,
 ) -> Fmi2Status {
@@ -415,7 +417,7 @@ unsafe fn set_values<T: Copy>(
 pub unsafe extern "C" fn fmi2GetReal(
     c: Fmi2Component,
     vr: *const Fmi2ValueReference,
-    n: usize,
+    n: size_t,
     value: *mut Fmi2Real,
 ) -> Fmi2Status {
     unsafe {
@@ -443,7 +445,7 @@ pub unsafe extern "C" fn fmi2GetReal(
 pub unsafe extern "C" fn fmi2GetInteger(
     c: Fmi2Component,
     vr: *const Fmi2ValueReference,
-    n: usize,
+    n: size_t,
     value: *mut Fmi2Integer,
 ) -> Fmi2Status {
     unsafe {
@@ -471,7 +473,7 @@ pub unsafe extern "C" fn fmi2GetInteger(
 pub unsafe extern "C" fn fmi2GetBoolean(
     c: Fmi2Component,
     vr: *const Fmi2ValueReference,
-    n: usize,
+    n: size_t,
     value: *mut Fmi2Boolean,
 ) -> Fmi2Status {
     unsafe {
@@ -499,7 +501,7 @@ pub unsafe extern "C" fn fmi2GetBoolean(
 pub unsafe extern "C" fn fmi2GetString(
     c: Fmi2Component,
     vr: *const Fmi2ValueReference,
-    n: usize,
+    n: size_t,
     value: *mut Fmi2String,
 ) -> Fmi2Status {
     unsafe {
@@ -535,7 +537,7 @@ pub unsafe extern "C" fn fmi2GetString(
 pub unsafe extern "C" fn fmi2SetReal(
     c: Fmi2Component,
     vr: *const Fmi2ValueReference,
-    n: usize,
+    n: size_t,
     value: *const Fmi2Real,
 ) -> Fmi2Status {
     unsafe { set_values(c, "fmi2SetReal", vr, n, value, |x| Some(Value::Real(x))) }
@@ -547,7 +549,7 @@ pub unsafe extern "C" fn fmi2SetReal(
 pub unsafe extern "C" fn fmi2SetInteger(
     c: Fmi2Component,
     vr: *const Fmi2ValueReference,
-    n: usize,
+    n: size_t,
     value: *const Fmi2Integer,
 ) -> Fmi2Status {
     unsafe {
@@ -563,7 +565,7 @@ pub unsafe extern "C" fn fmi2SetInteger(
 pub unsafe extern "C" fn fmi2SetBoolean(
     c: Fmi2Component,
     vr: *const Fmi2ValueReference,
-    n: usize,
+    n: size_t,
     value: *const Fmi2Boolean,
 ) -> Fmi2Status {
     unsafe {
@@ -579,7 +581,7 @@ pub unsafe extern "C" fn fmi2SetBoolean(
 pub unsafe extern "C" fn fmi2SetString(
     c: Fmi2Component,
     vr: *const Fmi2ValueReference,
-    n: usize,
+    n: size_t,
     value: *const Fmi2String,
 ) -> Fmi2Status {
     unsafe {
@@ -651,7 +653,7 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
 pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     c: Fmi2Component,
     state: Fmi2FmuState,
-    size: *mut usize,
+    size: *mut size_t,
 ) -> Fmi2Status {
     unsafe {
         with(
@@ -677,7 +679,7 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     c: Fmi2Component,
     state: Fmi2FmuState,
     bytes: *mut Fmi2Byte,
-    size: usize,
+    size: size_t,
 ) -> Fmi2Status {
     unsafe {
         with(c, "fmi2SerializeFMUstate", Api::SerializeFmuState, |h| {
@@ -703,7 +705,7 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
 pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     c: Fmi2Component,
     bytes: *const Fmi2Byte,
-    size: usize,
+    size: size_t,
     state: *mut Fmi2FmuState,
 ) -> Fmi2Status {
     unsafe {
@@ -731,9 +733,9 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
 pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     c: Fmi2Component,
     _unknown: *const Fmi2ValueReference,
-    _n_unknown: usize,
+    _n_unknown: size_t,
     _known: *const Fmi2ValueReference,
-    _n_known: usize,
+    _n_known: size_t,
     _dv_known: *const Fmi2Real,
     _dv_unknown: *mut Fmi2Real,
 ) -> Fmi2Status {
@@ -756,7 +758,7 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
 pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     c: Fmi2Component,
     vr: *const Fmi2ValueReference,
-    n: usize,
+    n: size_t,
     order: *const Fmi2Integer,
     value: *const Fmi2Real,
 ) -> Fmi2Status {
@@ -784,7 +786,7 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
 pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     c: Fmi2Component,
     _vr: *const Fmi2ValueReference,
-    _n: usize,
+    _n: size_t,
     _order: *const Fmi2Integer,
     _value: *mut Fmi2Real,
 ) -> Fmi2Status {
