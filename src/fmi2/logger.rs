@@ -3,6 +3,7 @@
 
 use std::ffi::CString;
 
+use super::errors::CallError;
 use super::ffi::{Fmi2CallbackLogger, Fmi2ComponentEnvironment, Fmi2Status};
 use crate::vars::table::LOG_CATEGORIES;
 
@@ -16,6 +17,34 @@ pub struct Logger {
 }
 
 impl Logger {
+    /// fmi2SetDebugLogging: switch debug logging and the named categories (all of them for
+    /// none or `logAll`) on or off. An unknown category changes nothing.
+    pub fn set_debug_logging(&mut self, on: bool, names: &[String]) -> Result<(), CallError> {
+        let mut which = Vec::with_capacity(names.len());
+        for name in names {
+            match LOG_CATEGORIES.iter().position(|(c, _)| c == name) {
+                Some(i) => which.push(i),
+                None => {
+                    return Err(CallError::UnknownCategory {
+                        name: name.clone(),
+                        known: LOG_CATEGORIES.iter().map(|c| c.0).collect(),
+                    });
+                }
+            }
+        }
+        let all = LOG_CATEGORIES.iter().position(|(c, _)| *c == "logAll");
+        self.debug = on;
+        if which.is_empty() || which.iter().any(|i| Some(*i) == all) {
+            self.categories.iter_mut().for_each(|c| *c = on);
+        } else {
+            for i in which {
+                self.categories[i] = on;
+            }
+            self.debug = self.categories.iter().any(|c| *c);
+        }
+        Ok(())
+    }
+
     /// Whether a message of this status and category would be passed on. Errors and fatals
     /// always go out; warnings and discards unless their category was switched off with
     /// fmi2SetDebugLogging (they say why a call did not fully succeed); the rest only with
