@@ -258,6 +258,8 @@ const ALL: &[S] = &[
     Error,
 ];
 const GET: &[S] = &[Init, StepComplete, StepFailed, Terminated, Error];
+/// fmi2GetFMUstate: not in the error state (a state taken there would restore the error).
+const TAKE: &[S] = &[Instantiated, Init, StepComplete, StepFailed, Terminated];
 const SET: &[S] = &[Instantiated, Init, StepComplete];
 const STATUS: &[S] = &[StepComplete, StepFailed, Terminated];
 
@@ -758,7 +760,7 @@ impl Runner {
                 };
                 let mut p = target.unwrap_or(std::ptr::null_mut());
                 let st = unsafe { fmi2GetFMUstate(c, &mut p) };
-                if self.check("fmi2GetFMUstate", st, mark, expect, ALL)? == Fmi2Status::Ok {
+                if self.check("fmi2GetFMUstate", st, mark, expect, TAKE)? == Fmi2Status::Ok {
                     let saved = Saved {
                         ptr: p,
                         s: self.m.s,
@@ -1037,7 +1039,7 @@ impl Runner {
                 ),
                 2 => (
                     "fmi2GetFMUstate",
-                    ALL,
+                    TAKE,
                     e,
                     fmi2GetFMUstate(c, null as *mut Fmi2FmuState),
                 ),

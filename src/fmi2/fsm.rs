@@ -111,9 +111,16 @@ pub fn allowed(api: Api) -> &'static [Fsm] {
         Api::Terminate => &[StepComplete, StepFailed, StepCanceled],
         Api::Get | Api::DirectionalDerivative => READABLE,
         Api::Set | Api::SetInputDerivatives => &[Instantiated, InitializationMode, StepComplete],
-        Api::GetFmuState | Api::SetFmuState | Api::SerializeFmuState | Api::DeSerializeFmuState => {
-            ALL_BUT_FATAL
-        }
+        // A state taken in the error state would bring the error back when restored.
+        Api::GetFmuState => &[
+            Instantiated,
+            InitializationMode,
+            StepComplete,
+            StepFailed,
+            StepCanceled,
+            Terminated,
+        ],
+        Api::SetFmuState | Api::SerializeFmuState | Api::DeSerializeFmuState => ALL_BUT_FATAL,
         Api::GetOutputDerivatives => &[StepComplete, StepFailed, StepCanceled, Terminated, Error],
         Api::DoStep => &[StepComplete],
         Api::CancelStep => &[StepComplete, StepFailed, StepCanceled],
@@ -132,6 +139,12 @@ impl fmt::Display for WrongState {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         if self.state == Fsm::Fatal {
             write!(f, "the instance is unusable after a fatal error")
+        } else if (self.api, self.state) == (Api::GetFmuState, Fsm::Error) {
+            write!(
+                f,
+                "not allowed in state Error: a state taken now would restore the error; call \
+                 fmi2Reset, or fmi2SetFMUstate with a state saved before the error"
+            )
         } else {
             write!(
                 f,
@@ -219,7 +232,10 @@ mod tests {
             assert!(check(Fsm::Fatal, api).is_err(), "{api:?}");
         }
         assert!(check(Fsm::Error, Api::Reset).is_ok());
+        assert!(check(Fsm::Error, Api::SetFmuState).is_ok());
         assert!(check(Fsm::Error, Api::DoStep).is_err());
+        let e = check(Fsm::Error, Api::GetFmuState).unwrap_err();
+        assert!(e.to_string().contains("not allowed in state Error"), "{e}");
     }
 
     #[test]

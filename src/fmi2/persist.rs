@@ -34,23 +34,11 @@ impl Instance {
         })
     }
 
-    /// Restore a decoded state; returns the state machine's state it was saved in.
+    /// Restore a decoded state (never one saved in an error state: [`super::state::decode`]
+    /// refuses those); returns the state machine's state it was saved in.
     pub fn restore(&mut self, saved: Saved) -> Result<Fsm, Failure> {
         let params = Params::from_parts(saved.values, saved.explicit, saved.rates)
             .map_err(|e| Failure::Rejected(Rejected::Values(e)))?;
-        if !matches!(
-            saved.fsm,
-            Fsm::Instantiated
-                | Fsm::InitializationMode
-                | Fsm::StepComplete
-                | Fsm::StepFailed
-                | Fsm::StepCanceled
-                | Fsm::Terminated
-        ) {
-            return Err(Failure::Rejected(Rejected::Contents(
-                super::state::StateError::SavedInError,
-            )));
-        }
         // Rebuild if the fixed parameters differ from the running simulation's.
         let rebuild = !params.same_fixed(&self.params) || self.sim.is_none() || self.dirty;
         let old = std::mem::replace(&mut self.params, params);

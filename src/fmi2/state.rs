@@ -69,8 +69,13 @@ pub enum StateError {
     NotFinite {
         what: &'static str,
     },
-    /// A state saved in the error or fatal state.
+    /// A state saved in the error or fatal state (fmi2GetFMUstate refuses to take one).
     SavedInError,
+    /// A last successful time other than the time: the FMU never saves one.
+    TimesDiffer {
+        time: f64,
+        last: f64,
+    },
     /// A NULL `fmi2FMUstate`.
     Null,
     /// A pointer that is not a live state of this instance.
@@ -108,6 +113,10 @@ impl fmt::Display for StateError {
             StateError::StrayBytes { count } => write!(f, "{count} stray bytes after the state"),
             StateError::NotFinite { what } => write!(f, "the {what} is not finite"),
             StateError::SavedInError => write!(f, "it was saved in an error state"),
+            StateError::TimesDiffer { time, last } => write!(
+                f,
+                "its last successful time {last} s differs from its time {time} s"
+            ),
             StateError::Null => write!(f, "FMUstate is NULL"),
             StateError::Unknown => {
                 write!(f, "FMUstate was not made by this instance or was freed")
@@ -257,6 +266,9 @@ pub fn decode(bytes: &[u8]) -> Result<Saved, StateError> {
     }
     let code = r.u8()?;
     let fsm = Fsm::from_code(code).ok_or(StateError::FsmCode { code })?;
+    if matches!(fsm, Fsm::Error | Fsm::Fatal) {
+        return Err(StateError::SavedInError);
+    }
     let start_time = r.f64()?;
     let has_stop = r.u8()? != 0;
     let stop = r.f64()?;
@@ -302,6 +314,13 @@ pub fn decode(bytes: &[u8]) -> Result<Saved, StateError> {
     }
     if rates.iter().any(|v| !v.is_finite()) {
         return Err(StateError::NotFinite { what: "input rate" });
+    }
+    // Both are the time of the state's last completed step when it was saved.
+    if last_successful_time != time {
+        return Err(StateError::TimesDiffer {
+            time,
+            last: last_successful_time,
+        });
     }
     Ok(Saved {
         guid,
@@ -420,6 +439,27 @@ mod tests {
         let mut longer = bytes.clone();
         longer.push(0);
         assert!(decode(&longer).is_err());
+    }
+
+    #[test]
+    fn states_saved_in_an_error_or_with_two_times_are_refused() {
+        for fsm in [Fsm::Error, Fsm::Fatal] {
+            let s = Saved { fsm, ..sample() };
+            assert_eq!(decode(&encode(&s)), Err(StateError::SavedInError));
+        }
+        let s = Saved {
+            last_successful_time: 0.25,
+            ..sample()
+        };
+        let e = decode(&encode(&s)).unwrap_err();
+        assert_eq!(
+            e,
+            StateError::TimesDiffer {
+                time: 0.5,
+                last: 0.25
+            }
+        );
+        assert!(e.to_string().contains("differs from its time"), "{e}");
     }
 
     #[test]
