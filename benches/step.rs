@@ -11,8 +11,8 @@ use std::hint::black_box;
 use std::time::Duration;
 
 use criterion::{BatchSize, Criterion, SamplingMode, criterion_group, criterion_main};
-use dual_rotor_casing::model::Geometry;
-use dual_rotor_casing::sim::{SimConfig, Simulation};
+use dual_rotor_casing::model::{Dof, Geometry, Structure};
+use dual_rotor_casing::sim::{InputValues, SimConfig, Simulation};
 
 /// LP speed of the Table 2 case: 3000 rev/min in rad/s.
 const LP_SPEED: f64 = 3000.0 * std::f64::consts::PI / 30.0;
@@ -32,18 +32,18 @@ fn simulation(rub: bool, steady: bool) -> Simulation {
     let mut config = SimConfig::new(Geometry::default_model());
     config.rub_enabled = rub;
     config.start_steady = steady;
-    Simulation::new(config, 0.0, [LP_SPEED, ETA * LP_SPEED], None).expect("Table 2 case builds")
+    let inputs = InputValues::from_geometry(&config.geometry, [LP_SPEED, ETA * LP_SPEED]);
+    Simulation::new(config, 0.0, inputs).expect("Table 2 case builds")
 }
 
 fn step_no_contact(c: &mut Criterion) {
     let mut sim = simulation(false, false);
-    let step = sim.config.step;
-    sim.advance(0.0, WARM_UP).expect("warm-up");
+    let step = sim.config().step;
+    sim.advance(WARM_UP).expect("warm-up");
     c.bench_function("step/no_contact", |b| {
         b.iter(|| {
-            let t = sim.time();
-            sim.advance(t, step).expect("step");
-            black_box(sim.state.u[(0, 0)])
+            sim.advance(step).expect("step");
+            black_box(sim.node_value(Structure::Lp, 0, Dof::Ux, 0))
         })
     });
     assert!(!sim.rub_state().in_contact, "rub disabled, no contact");
@@ -52,8 +52,8 @@ fn step_no_contact(c: &mut Criterion) {
 /// Step from the steady start past the warm-up, then until the rub has been in contact for
 /// `CONTACT_STEPS` internal steps in a row; returns the saved state.
 fn contact_state(sim: &mut Simulation) -> Vec<f64> {
-    let step = sim.config.step;
-    sim.advance(0.0, WARM_UP).expect("warm-up");
+    let step = sim.config().step;
+    sim.advance(WARM_UP).expect("warm-up");
     let mut run = 0;
     while run < CONTACT_STEPS {
         let t = sim.time();
@@ -61,24 +61,24 @@ fn contact_state(sim: &mut Simulation) -> Vec<f64> {
             t < CONTACT_SEARCH,
             "no contact within {CONTACT_SEARCH} s of the steady start"
         );
-        sim.advance(t, step).expect("warm-up step");
+        sim.advance(step).expect("warm-up step");
         run = if sim.rub_state().in_contact {
             run + 1
         } else {
             0
         };
     }
-    sim.state_to_vec()
+    sim.snapshot()
 }
 
 fn step_in_contact(c: &mut Criterion) {
     let mut sim = simulation(true, true);
-    let step = sim.config.step;
+    let step = sim.config().step;
     let saved = contact_state(&mut sim);
     let t0 = sim.time();
     let normal_before = sim.rub_state().normal_force;
     // The measured step: does it end in contact?
-    sim.advance(t0, step).expect("step in contact");
+    sim.advance(step).expect("step in contact");
     let after = *sim.rub_state();
     println!(
         "step/in_contact: state saved at t = {t0:.4} s (normal force {normal_before:.3} N); \
@@ -96,12 +96,12 @@ fn step_in_contact(c: &mut Criterion) {
         b.iter_batched(
             || {
                 sim.borrow_mut()
-                    .state_from_vec(&saved)
+                    .restore(&saved)
                     .expect("restore the saved state")
             },
             |()| {
                 let mut s = sim.borrow_mut();
-                s.advance(t0, step).expect("step in contact");
+                s.advance(step).expect("step in contact");
                 black_box(s.rub_state().normal_force)
             },
             BatchSize::PerIteration,
@@ -126,9 +126,8 @@ fn one_second(c: &mut Criterion) {
         b.iter_batched(
             || simulation(true, false),
             |mut sim| {
-                for k in 0..comm_points {
-                    sim.advance(k as f64 * COMM_STEP, COMM_STEP)
-                        .expect("communication step");
+                for _ in 0..comm_points {
+                    sim.advance(COMM_STEP).expect("communication step");
                 }
                 // Returned, so that dropping it is not timed.
                 sim

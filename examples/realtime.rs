@@ -14,7 +14,7 @@ use std::error::Error;
 use std::time::{Duration, Instant};
 
 use dual_rotor_casing::model::Geometry;
-use dual_rotor_casing::sim::{SimConfig, Simulation};
+use dual_rotor_casing::sim::{InputValues, SimConfig, Simulation};
 
 /// LP speed of the Table 2 case: 3000 rev/min in rad/s.
 const LP_SPEED: f64 = 3000.0 * std::f64::consts::PI / 30.0;
@@ -40,7 +40,8 @@ impl Case {
         config.rub_enabled = rub;
         config.start_steady = steady;
         let start = Instant::now();
-        let sim = Simulation::new(config, 0.0, [LP_SPEED, ETA * LP_SPEED], None)?;
+        let inputs = InputValues::from_geometry(&config.geometry, [LP_SPEED, ETA * LP_SPEED]);
+        let sim = Simulation::new(config, 0.0, inputs)?;
         Ok(Case {
             rub,
             sim,
@@ -54,8 +55,8 @@ impl Case {
     /// Advance communication points `k0..k1`, adding their wall time.
     fn advance(&mut self, k0: usize, k1: usize) -> Result<(), Box<dyn Error>> {
         let start = Instant::now();
-        for k in k0..k1 {
-            self.sim.advance(k as f64 * COMM_STEP, COMM_STEP)?;
+        for _ in k0..k1 {
+            self.sim.advance(COMM_STEP)?;
             let g = self.sim.rub_state();
             self.comm_in_contact += usize::from(g.in_contact);
             self.max_normal_force = self.max_normal_force.max(g.normal_force.abs());
@@ -85,7 +86,7 @@ fn main() -> Result<(), Box<dyn Error>> {
         }
     }
     let mut cases = [Case::new(false, steady)?, Case::new(true, steady)?];
-    let step = cases[0].sim.config.step;
+    let step = cases[0].sim.config().step;
     // The same sub-step count as `Simulation::advance`.
     let nsub = ((COMM_STEP / step) - 1e-9).ceil().max(1.0) as usize;
     let comm_points = ((seconds / COMM_STEP).round() as usize).max(1);

@@ -222,31 +222,58 @@ struct RubDofs {
 
 /// Time-varying state of the simulation.
 #[derive(Debug, Clone, PartialEq)]
-pub struct State {
-    pub t: f64,
-    pub u: Mat<f64>,
-    pub v: Mat<f64>,
-    pub a: Mat<f64>,
+struct State {
+    t: f64,
+    u: Mat<f64>,
+    v: Mat<f64>,
+    a: Mat<f64>,
     /// Spool angles (rad) and speeds (rad/s) at t.
-    pub phi: [f64; 2],
-    pub omega: [f64; 2],
+    phi: [f64; 2],
+    omega: [f64; 2],
     /// Load amplitudes at t (unbalance forces, then contact forces).
-    pub p: Mat<f64>,
-    pub rub: RubState,
+    p: Mat<f64>,
+    rub: RubState,
 }
 
-/// Inputs, held between communication points (speeds may ramp with their derivatives).
+/// Inputs at one time and their rates (held between communication points).
 #[derive(Debug, Clone, PartialEq)]
-pub struct Inputs {
-    /// Spool speeds (rad/s) at `t_set`, and their rates (rad/s^2).
+pub struct InputValues {
+    /// Spool speeds (rad/s), `[LP, HP]`.
     pub speed: [f64; 2],
+    /// Their rates (rad/s^2).
     pub speed_rate: [f64; 2],
-    pub t_set: f64,
+    /// Unbalance of each disc (kg m).
+    pub unbalance: Vec<f64>,
+    /// Their rates (kg m/s).
+    pub unbalance_rate: Vec<f64>,
+}
+
+impl InputValues {
+    /// Constant speeds and the geometry's disc unbalances, all rates zero.
+    pub fn from_geometry(geometry: &Geometry, speed: [f64; 2]) -> Self {
+        let unbalance: Vec<f64> = geometry.discs.iter().map(|d| d.unbalance_kg_m).collect();
+        Self {
+            speed,
+            speed_rate: [0.0, 0.0],
+            unbalance_rate: vec![0.0; unbalance.len()],
+            unbalance,
+        }
+    }
+}
+
+/// The held inputs as ramps: values at their setting times and rates (speeds may ramp with
+/// their derivatives).
+#[derive(Debug, Clone, PartialEq)]
+struct Inputs {
+    /// Spool speeds (rad/s) at `t_set`, and their rates (rad/s^2).
+    speed: [f64; 2],
+    speed_rate: [f64; 2],
+    t_set: f64,
     /// Unbalance of each disc (kg m) at `unbalance_t_set`, and its rate (kg m/s). A changing
     /// unbalance is treated quasi-statically (no d(U)/dt terms in the forcing).
-    pub unbalance: Vec<f64>,
-    pub unbalance_rate: Vec<f64>,
-    pub unbalance_t_set: Vec<f64>,
+    unbalance: Vec<f64>,
+    unbalance_rate: Vec<f64>,
+    unbalance_t_set: Vec<f64>,
 }
 
 /// The tunable rub settings.
@@ -257,14 +284,14 @@ pub struct RubSettings {
 }
 
 pub struct Simulation {
-    pub model: Model,
-    pub config: SimConfig,
+    model: Model,
+    config: SimConfig,
     hht: Hht,
     b: Mat<f64>,
     rub_dofs: Option<RubDofs>,
-    pub rub: RubSettings,
-    pub inputs: Inputs,
-    pub state: State,
+    rub: RubSettings,
+    inputs: Inputs,
+    state: State,
     /// Two cached factorisations (step sizes / speeds), and the less recently used slot.
     cache: Vec<Factorization>,
     lru: usize,
@@ -291,13 +318,16 @@ fn rotor_index(s: Structure) -> usize {
 
 impl Simulation {
     /// Build the model and the integrator; the state starts at rest (or in the linear steady
-    /// state) at `t0` with the given inputs.
-    pub fn new(
-        config: SimConfig,
-        t0: f64,
-        speed: [f64; 2],
-        unbalance: Option<Vec<f64>>,
-    ) -> Result<Self, SimError> {
+    /// state) at `t0` with the given inputs and their rates. The rub settings come from the
+    /// configuration (the geometry's rub pair and `rub_enabled`).
+    pub fn new(config: SimConfig, t0: f64, inputs: InputValues) -> Result<Self, SimError> {
+        if !t0.is_finite() {
+            return Err(SimError::Config {
+                name: "start time".into(),
+                value: t0,
+                reason: "must be finite".into(),
+            });
+        }
         if !(config.step.is_finite() && config.step > 0.0) {
             return Err(SimError::Config {
                 name: "solver.step".into(),
@@ -392,13 +422,27 @@ impl Simulation {
                 regularisation: 1.0,
             }),
         };
-        let unbalance =
-            unbalance.unwrap_or_else(|| model.discs.iter().map(|d| d.unbalance_kg_m).collect());
-        if unbalance.len() != nd {
-            return Err(SimError::BadState(format!(
-                "{} unbalances for {nd} discs",
-                unbalance.len()
-            )));
+        let InputValues {
+            speed,
+            speed_rate,
+            unbalance,
+            unbalance_rate,
+        } = inputs;
+        for (what, len) in [
+            ("unbalances", unbalance.len()),
+            ("unbalance rates", unbalance_rate.len()),
+        ] {
+            if len != nd {
+                return Err(SimError::BadState(format!("{len} {what} for {nd} discs")));
+            }
+        }
+        for (r, (&w, &dw)) in speed.iter().zip(&speed_rate).enumerate() {
+            check_speed(SPEED_NAMES[r], w)?;
+            check_rate(SPEED_RATE_NAMES[r], dw)?;
+        }
+        for (k, (&u, &du)) in unbalance.iter().zip(&unbalance_rate).enumerate() {
+            check_unbalance(k, u)?;
+            check_rate(&format!("disc[{}].unbalance rate", k + 1), du)?;
         }
         let mut clamps = [None, None];
         for s in [Structure::Lp, Structure::Hp] {
@@ -428,9 +472,9 @@ impl Simulation {
             rub,
             inputs: Inputs {
                 speed,
-                speed_rate: [0.0, 0.0],
+                speed_rate,
                 t_set: t0,
-                unbalance_rate: vec![0.0; nd],
+                unbalance_rate,
                 unbalance_t_set: vec![t0; nd],
                 unbalance,
             },
@@ -451,13 +495,11 @@ impl Simulation {
         Ok(sim)
     }
 
-    /// (Re)compute the initial state at the current time from the current inputs: rest or the
-    /// linear steady state, consistent accelerations, and the integrator for the default step.
-    pub fn initialise(&mut self) -> Result<(), SimError> {
-        for (name, v) in [
-            ("lp.speed", self.inputs.speed[0]),
-            ("hp.speed", self.inputs.speed[1]),
-        ] {
+    /// Compute the initial state at the current time from the current inputs: rest or the
+    /// linear steady state, the loads, contact forces and consistent accelerations (as after an
+    /// input jump, [`Self::restart_loads`]), and the integrator for the default step.
+    fn initialise(&mut self) -> Result<(), SimError> {
+        for (name, v) in SPEED_NAMES.into_iter().zip(self.inputs.speed) {
             check_speed(name, v)?;
         }
         let n = self.model.n();
@@ -484,30 +526,14 @@ impl Simulation {
                 self.state.v[(i, 0)] = -(r.lp.omega * xl.im + r.hp.omega * xh.im);
             }
         }
-        let p = self.loads_at(t0, self.state.phi, self.state.omega, [0.0, 0.0]);
-        self.state.p.copy_from(&p);
-        self.state.rub = RubState::default();
-        if let Some(g) = self.contact_at_state() {
-            let col = self.rub_dofs.as_ref().unwrap().col;
-            for j in 0..5 {
-                self.state.p[(col + j, 0)] = g.force[j];
-            }
-            self.state.rub = g;
-        }
-        // M a0 = B p0 - D v0 - K u0.
-        let d = self
-            .model
-            .damping_gyroscopic(self.state.omega[0], self.state.omega[1]);
-        let mut rhs = &self.b * &self.state.p - &d * &self.state.v - &self.model.k * &self.state.u;
         let llt = self
             .model
             .m
             .llt(Side::Lower)
             .map_err(|_| SimError::BadState("mass matrix not positive definite".into()))?;
-        faer::linalg::solvers::Solve::solve_in_place(&llt, rhs.as_mut());
         self.m_inv = faer::linalg::solvers::DenseSolveCore::inverse(&llt);
-        self.inputs_changed = false;
-        self.state.a.copy_from(&rhs);
+        // M a0 = B p0 - D v0 - K u0.
+        self.restart_loads()?;
         let finite = |m: &Mat<f64>| m.col_as_slice(0).iter().all(|x| x.is_finite());
         if !(finite(&self.state.u) && finite(&self.state.v) && finite(&self.state.a)) {
             return Err(SimError::NonFiniteStart);
@@ -551,13 +577,6 @@ impl Simulation {
             return Err(SimError::Singular { h });
         }
         Ok(slot)
-    }
-
-    /// Unbalance load amplitudes for the given spool angles, speeds and accelerations.
-    fn loads_at(&self, t: f64, phi: [f64; 2], omega: [f64; 2], accel: [f64; 2]) -> Mat<f64> {
-        let mut p = Mat::zeros(self.b.ncols(), 1);
-        self.fill_loads(&mut p, t, phi, omega, accel);
-        p
     }
 
     fn fill_loads(
@@ -619,10 +638,12 @@ impl Simulation {
         ([s[0] + r[0] * dt, s[1] + r[1] * dt], r)
     }
 
-    /// Advance from the current time `tc` by `h_comm`, in `ceil(h_comm / step)` equal
-    /// sub-steps. On failure the state stays at the last completed sub-step and the error says
-    /// why; [`Self::time`] is then the last successful time.
-    pub fn advance(&mut self, tc: f64, h_comm: f64) -> Result<(), SimError> {
+    /// Advance from [`Self::time`] by `h_comm`, in `ceil(h_comm / step)` equal sub-steps (the
+    /// count is computed here, once); a step too short or needing too many sub-steps is refused
+    /// before anything changes. On failure the state stays at the last completed sub-step and
+    /// the error says why; [`Self::time`] is then the last successful time.
+    pub fn advance(&mut self, h_comm: f64) -> Result<(), SimError> {
+        let tc = self.state.t;
         let nsub = self.substeps(h_comm)?;
         let h = h_comm / nsub as f64;
         for k in 1..=nsub {
@@ -634,7 +655,7 @@ impl Simulation {
 
     /// The number of internal steps for a communication step `h_comm`, `ceil(h_comm / step)`;
     /// an error below [`MIN_STEP`] or beyond [`MAX_SUBSTEPS`].
-    pub fn substeps(&self, h_comm: f64) -> Result<usize, SimError> {
+    fn substeps(&self, h_comm: f64) -> Result<usize, SimError> {
         if h_comm < MIN_STEP {
             return Err(SimError::StepTooShort { h_comm });
         }
@@ -652,7 +673,7 @@ impl Simulation {
     /// One integrator step of size h ending at t1.
     fn substep(&mut self, h: f64, t1: f64) -> Result<(), SimError> {
         let (omega1, accel) = self.speeds_at(t1);
-        for (name, v) in [("lp.speed", omega1[0]), ("hp.speed", omega1[1])] {
+        for (name, v) in SPEED_NAMES.into_iter().zip(omega1) {
             check_speed(name, v)?;
         }
         if self.inputs_changed {
@@ -847,7 +868,7 @@ impl Simulation {
     fn restart_loads(&mut self) -> Result<(), SimError> {
         let t0 = self.state.t;
         let (omega0, accel0) = self.speeds_at(t0);
-        for (name, v) in [("lp.speed", omega0[0]), ("hp.speed", omega0[1])] {
+        for (name, v) in SPEED_NAMES.into_iter().zip(omega0) {
             check_speed(name, v)?;
         }
         self.state.omega = omega0;
@@ -908,40 +929,132 @@ impl Simulation {
         Ok(())
     }
 
-    /// Mark that inputs or rub settings changed outside [`Self::set_speeds`] and friends (for
-    /// example a direct write to `rub`), so the next step restarts the loads.
-    pub fn mark_inputs_changed(&mut self) {
-        self.inputs_changed = true;
-    }
-
-    /// Set disc k's unbalance (kg m) from time t on.
-    pub fn set_unbalance(&mut self, k: usize, t: f64, u: f64) {
-        self.inputs.unbalance[k] = u;
-        self.inputs.unbalance_rate[k] = 0.0;
-        self.inputs.unbalance_t_set[k] = t;
-        self.inputs_changed = true;
-    }
-
     pub fn time(&self) -> f64 {
         self.state.t
     }
 
-    /// Set the spool speeds (rad/s) from time t on, with rates (rad/s^2) for ramps.
-    pub fn set_speeds(&mut self, t: f64, speed: [f64; 2], rate: [f64; 2]) {
-        self.inputs.speed = speed;
-        self.inputs.speed_rate = rate;
-        self.inputs.t_set = t;
-        self.inputs_changed = true;
+    /// The assembled model.
+    pub fn model(&self) -> &Model {
+        &self.model
     }
 
-    /// Let disc k's unbalance change at `rate` (kg m/s) from time t on, from its value at t.
-    pub fn set_unbalance_rate(&mut self, k: usize, t: f64, rate: f64) {
-        let i = &mut self.inputs;
-        i.unbalance[k] =
-            (i.unbalance[k] + i.unbalance_rate[k] * (t - i.unbalance_t_set[k])).max(0.0);
-        i.unbalance_rate[k] = rate;
-        i.unbalance_t_set[k] = t;
+    /// The configuration the simulation was built with.
+    pub fn config(&self) -> &SimConfig {
+        &self.config
+    }
+
+    /// The inputs as they act at the current time (ramps evaluated at [`Self::time`]), with
+    /// their rates.
+    pub fn inputs(&self) -> InputValues {
+        let t = self.state.t;
+        let (speed, speed_rate) = self.speeds_at(t);
+        let i = &self.inputs;
+        let unbalance = (0..i.unbalance.len())
+            .map(|k| self.unbalance_at(k, t))
+            .collect();
+        InputValues {
+            speed,
+            speed_rate,
+            unbalance,
+            unbalance_rate: i.unbalance_rate.clone(),
+        }
+    }
+
+    /// Hold a spool's speed (rad/s) at `value` from the current time on (its rate zeroed; the
+    /// other spool's ramp is re-based at the current time).
+    pub fn set_speed(&mut self, spool: Structure, value: f64) -> Result<(), SimError> {
+        let r = spool_index(spool, value)?;
+        check_speed(SPEED_NAMES[r], value)?;
+        self.rebase_speeds();
+        self.inputs.speed[r] = value;
+        self.inputs.speed_rate[r] = 0.0;
         self.inputs_changed = true;
+        Ok(())
+    }
+
+    /// Let a spool's speed change at `rate` (rad/s^2) from its value at the current time on.
+    pub fn set_speed_rate(&mut self, spool: Structure, rate: f64) -> Result<(), SimError> {
+        let r = spool_index(spool, rate)?;
+        check_rate(SPEED_RATE_NAMES[r], rate)?;
+        self.rebase_speeds();
+        self.inputs.speed_rate[r] = rate;
+        self.inputs_changed = true;
+        Ok(())
+    }
+
+    /// Hold disc `disc`'s unbalance (kg m) at `value` from the current time on (its rate
+    /// zeroed).
+    pub fn set_unbalance(&mut self, disc: usize, value: f64) -> Result<(), SimError> {
+        self.disc_index(disc, value)?;
+        check_unbalance(disc, value)?;
+        let t = self.state.t;
+        let i = &mut self.inputs;
+        i.unbalance[disc] = value;
+        i.unbalance_rate[disc] = 0.0;
+        i.unbalance_t_set[disc] = t;
+        self.inputs_changed = true;
+        Ok(())
+    }
+
+    /// Let disc `disc`'s unbalance change at `rate` (kg m/s) from its value at the current
+    /// time on.
+    pub fn set_unbalance_rate(&mut self, disc: usize, rate: f64) -> Result<(), SimError> {
+        self.disc_index(disc, rate)?;
+        check_rate(&format!("disc[{}].unbalance rate", disc + 1), rate)?;
+        let t = self.state.t;
+        let u = self.unbalance_at(disc, t);
+        let i = &mut self.inputs;
+        i.unbalance[disc] = u;
+        i.unbalance_rate[disc] = rate;
+        i.unbalance_t_set[disc] = t;
+        self.inputs_changed = true;
+        Ok(())
+    }
+
+    /// The tunable rub settings.
+    pub fn rub_settings(&self) -> RubSettings {
+        self.rub
+    }
+
+    /// Replace the rub settings from the current time on (loads and accelerations restart
+    /// there, as after a set input). Validated; `enabled` is forced false when the model has
+    /// no rub pair; the disc radius is the geometry's.
+    pub fn set_rub_settings(&mut self, rub: RubSettings) -> Result<(), SimError> {
+        check_rub_law(&rub.law, self.rub.law.disc_radius)?;
+        self.rub = RubSettings {
+            enabled: rub.enabled && self.rub_dofs.is_some(),
+            law: rub.law,
+        };
+        self.inputs_changed = true;
+        Ok(())
+    }
+
+    /// Re-base both speed ramps at the current time.
+    fn rebase_speeds(&mut self) {
+        let t = self.state.t;
+        let (speed, _) = self.speeds_at(t);
+        self.inputs.speed = speed;
+        self.inputs.t_set = t;
+    }
+
+    /// Disc k's unbalance (kg m) at time t from the held ramp (never negative).
+    fn unbalance_at(&self, k: usize, t: f64) -> f64 {
+        let i = &self.inputs;
+        (i.unbalance[k] + i.unbalance_rate[k] * (t - i.unbalance_t_set[k])).max(0.0)
+    }
+
+    /// `Ok` if `disc` is a disc of the model (`value` is the one being set, for the message).
+    fn disc_index(&self, disc: usize, value: f64) -> Result<(), SimError> {
+        let nd = self.inputs.unbalance.len();
+        if disc < nd {
+            Ok(())
+        } else {
+            Err(SimError::Config {
+                name: format!("disc[{}].unbalance", disc + 1),
+                value,
+                reason: format!("the model has {nd} discs"),
+            })
+        }
     }
 
     /// Free DOF value of u, v or a (`which` 0, 1, 2) at a node, 0 where the DOF does not exist or
@@ -1010,6 +1123,15 @@ impl Simulation {
         [f[0], f[1]]
     }
 
+    /// A spool's angle phi (rad); 0 for the casing.
+    pub fn angle(&self, spool: Structure) -> f64 {
+        match spool {
+            Structure::Lp => self.state.phi[0],
+            Structure::Hp => self.state.phi[1],
+            Structure::Casing => 0.0,
+        }
+    }
+
     /// Vibration energy `v^T M v / 2 + u^T K u / 2` (J).
     pub fn energy(&self) -> f64 {
         let mv = &self.model.m * &self.state.v;
@@ -1023,7 +1145,7 @@ impl Simulation {
 
     /// The state as numbers, for FMU state serialisation: time, spool angles and speeds, u, v,
     /// a, loads, the inputs (with their rates) and the tunable rub settings.
-    pub fn state_to_vec(&self) -> Vec<f64> {
+    pub fn snapshot(&self) -> Vec<f64> {
         let s = &self.state;
         let i = &self.inputs;
         let l = &self.rub.law;
@@ -1054,8 +1176,9 @@ impl Simulation {
         out
     }
 
-    /// Restore [`Self::state_to_vec`] output; the rub state is re-evaluated from it.
-    pub fn state_from_vec(&mut self, x: &[f64]) -> Result<(), SimError> {
+    /// Restore [`Self::snapshot`] output after validating it; the rub state is re-evaluated
+    /// from it.
+    pub fn restore(&mut self, x: &[f64]) -> Result<(), SimError> {
         let n = self.model.n();
         let m = self.b.ncols();
         let nd = self.model.discs.len();
@@ -1123,13 +1246,8 @@ impl Simulation {
             regularisation: next(),
         };
         let changed = next() != 0.0;
-        if !(0.0..=MAX_RUB_STIFFNESS).contains(&law.stiffness)
-            || law.friction < 0.0
-            || law.clearance <= 0.0
-            || law.regularisation <= 0.0
-        {
-            return Err(SimError::BadState("rub settings out of range".into()));
-        }
+        check_rub_law(&law, self.rub.law.disc_radius)
+            .map_err(|e| SimError::BadState(format!("rub settings out of range: {e}")))?;
         for w in speed {
             check_speed("state input speed", w)?;
         }
@@ -1164,6 +1282,91 @@ impl Simulation {
         self.inputs_changed = changed;
         Ok(())
     }
+}
+
+/// Names of the speed inputs and their rates, `[LP, HP]`, for messages.
+const SPEED_NAMES: [&str; 2] = ["lp.speed", "hp.speed"];
+const SPEED_RATE_NAMES: [&str; 2] = ["lp.speed rate", "hp.speed rate"];
+
+/// The index of a spool's speed; the casing has none (`value` is the one being set).
+fn spool_index(spool: Structure, value: f64) -> Result<usize, SimError> {
+    match spool {
+        Structure::Lp => Ok(0),
+        Structure::Hp => Ok(1),
+        Structure::Casing => Err(SimError::Config {
+            name: "casing speed".into(),
+            value,
+            reason: "the casing does not spin: only the LP and HP spools have speeds".into(),
+        }),
+    }
+}
+
+fn check_rate(name: &str, v: f64) -> Result<(), SimError> {
+    if v.is_finite() {
+        Ok(())
+    } else {
+        Err(SimError::Config {
+            name: name.into(),
+            value: v,
+            reason: "must be finite".into(),
+        })
+    }
+}
+
+fn check_unbalance(k: usize, v: f64) -> Result<(), SimError> {
+    if v.is_finite() && v >= 0.0 {
+        Ok(())
+    } else {
+        Err(SimError::Config {
+            name: format!("disc[{}].unbalance", k + 1),
+            value: v,
+            reason: "must be a finite number >= 0 kg m".into(),
+        })
+    }
+}
+
+/// The ranges of the rub law's settings; the disc radius is fixed by the geometry.
+fn check_rub_law(law: &RubLaw, disc_radius: f64) -> Result<(), SimError> {
+    let bad = |name: &str, value: f64, reason: String| {
+        Err(SimError::Config {
+            name: name.into(),
+            value,
+            reason,
+        })
+    };
+    if !(0.0..=MAX_RUB_STIFFNESS).contains(&law.stiffness) {
+        return bad(
+            "rub.stiffness",
+            law.stiffness,
+            format!("must lie in [0, {MAX_RUB_STIFFNESS:e}] N/m"),
+        );
+    }
+    for (name, v, positive) in [
+        ("rub.friction", law.friction, false),
+        ("rub.clearance", law.clearance, true),
+        ("rub.friction_regularisation", law.regularisation, true),
+    ] {
+        if !(v.is_finite() && (v > 0.0 || (!positive && v == 0.0))) {
+            let what = if positive { "> 0" } else { ">= 0" };
+            return bad(name, v, format!("must be a finite number {what}"));
+        }
+    }
+    for (name, v) in [
+        ("rub.casing_offset_x", law.offset[0]),
+        ("rub.casing_offset_y", law.offset[1]),
+    ] {
+        if !v.is_finite() {
+            return bad(name, v, "must be finite".into());
+        }
+    }
+    if law.disc_radius != disc_radius {
+        return bad(
+            "rub disc radius",
+            law.disc_radius,
+            format!("is fixed by the geometry ({disc_radius} m)"),
+        );
+    }
+    Ok(())
 }
 
 fn check_speed(name: &str, v: f64) -> Result<(), SimError> {

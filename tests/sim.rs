@@ -2,21 +2,22 @@
 //! refactorising at every step; sub-steps that land exactly on the communication points.
 
 use dual_rotor_casing::model::{Dof, Geometry, Structure};
-use dual_rotor_casing::sim::{SimConfig, Simulation};
+use dual_rotor_casing::sim::{InputValues, SimConfig, Simulation};
 
 fn run_up(refactor_relative: f64) -> Vec<f64> {
     let mut cfg = SimConfig::new(Geometry::default_model());
     cfg.refactor_relative = refactor_relative;
-    let mut s = Simulation::new(cfg, 0.0, [0.0, 0.0], None).unwrap();
     // 0 -> 3000 rev/min in 0.3 s, HP at -1.7 x LP.
     let rate = 3000.0 * std::f64::consts::PI / 30.0 / 0.3;
-    s.set_speeds(0.0, [0.0, 0.0], [rate, -1.7 * rate]);
+    let mut inputs = InputValues::from_geometry(&cfg.geometry, [0.0, 0.0]);
+    inputs.speed_rate = [rate, -1.7 * rate];
+    let mut s = Simulation::new(cfg, 0.0, inputs).unwrap();
     let mut out = Vec::new();
-    for k in 0..300 {
-        s.advance(k as f64 * 1e-3, 1e-3).unwrap();
+    for _ in 0..300 {
+        s.advance(1e-3).unwrap();
         out.push(s.node_value(Structure::Lp, 0, Dof::Ux, 0));
     }
-    assert!((s.state.omega[0] - rate * 0.3).abs() < 1e-9);
+    assert!((s.inputs().speed[0] - rate * 0.3).abs() < 1e-9);
     out
 }
 
@@ -40,16 +41,12 @@ fn ramp_with_lagged_gyroscopics_matches_refactorising_every_step() {
 
 #[test]
 fn sub_steps_land_on_the_communication_points() {
-    let mut s = Simulation::new(
-        SimConfig::new(Geometry::default_model()),
-        0.25,
-        [100.0, 170.0],
-        None,
-    )
-    .unwrap();
+    let g = Geometry::default_model();
+    let inputs = InputValues::from_geometry(&g, [100.0, 170.0]);
+    let mut s = Simulation::new(SimConfig::new(g), 0.25, inputs).unwrap();
     let mut t = 0.25;
     for h in [3.3e-4, 1e-5, 7.77e-4, 1e-4, 2.5e-3] {
-        s.advance(t, h).unwrap();
+        s.advance(h).unwrap();
         t += h;
         assert_eq!(s.time(), t);
     }
@@ -60,21 +57,18 @@ fn a_speed_set_at_a_communication_point_holds_over_the_step() {
     // FMI 2.0 holds an input constant over a step: after a jump from w to 2w at t = 0.1 s the
     // spool angle grows by exactly 2w per second from then on.
     let w = 314.159;
-    let mut s = Simulation::new(
-        SimConfig::new(Geometry::default_model()),
-        0.0,
-        [w, -1.7 * w],
-        None,
-    )
-    .unwrap();
-    for k in 0..100 {
-        s.advance(k as f64 * 1e-3, 1e-3).unwrap();
+    let g = Geometry::default_model();
+    let inputs = InputValues::from_geometry(&g, [w, -1.7 * w]);
+    let mut s = Simulation::new(SimConfig::new(g), 0.0, inputs).unwrap();
+    for _ in 0..100 {
+        s.advance(1e-3).unwrap();
     }
-    let phi = s.state.phi;
-    s.set_speeds(0.1, [2.0 * w, -3.4 * w], [0.0, 0.0]);
-    s.advance(0.1, 1e-3).unwrap();
-    assert!((s.state.phi[0] - phi[0] - 2.0 * w * 1e-3).abs() < 1e-12);
-    assert!((s.state.phi[1] - phi[1] + 3.4 * w * 1e-3).abs() < 1e-12);
+    let phi = [s.angle(Structure::Lp), s.angle(Structure::Hp)];
+    s.set_speed(Structure::Lp, 2.0 * w).unwrap();
+    s.set_speed(Structure::Hp, -3.4 * w).unwrap();
+    s.advance(1e-3).unwrap();
+    assert!((s.angle(Structure::Lp) - phi[0] - 2.0 * w * 1e-3).abs() < 1e-12);
+    assert!((s.angle(Structure::Hp) - phi[1] + 3.4 * w * 1e-3).abs() < 1e-12);
 }
 
 #[test]

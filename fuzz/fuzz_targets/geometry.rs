@@ -11,7 +11,7 @@
 
 use dual_rotor_casing::model::geometry::MAX_ELEMENTS;
 use dual_rotor_casing::model::{CasingModel, Geometry, Model, ModelOptions, Structure, TorsionBc};
-use dual_rotor_casing::sim::{SimConfig, Simulation};
+use dual_rotor_casing::sim::{InputValues, SimConfig, Simulation};
 use libfuzzer_sys::fuzz_target;
 
 /// Largest model assembled here (the default has 34 elements).
@@ -48,8 +48,9 @@ fuzz_target!(|data: &[u8]| {
             let mut cfg = SimConfig::new(g.clone());
             cfg.casing = casing;
             cfg.torsion = torsion;
-            if let Ok(mut sim) = Simulation::new(cfg, 0.0, [w, -1.7 * w], None) {
-                let _ = sim.advance(0.0, 10.0 * sim.config.step);
+            let inputs = InputValues::from_geometry(&cfg.geometry, [w, -1.7 * w]);
+            if let Ok(mut sim) = Simulation::new(cfg, 0.0, inputs) {
+                let _ = sim.advance(10.0 * sim.config().step);
             }
         }
     }

@@ -9,7 +9,9 @@ use super::ffi::{Fmi2CallbackLogger, Fmi2ComponentEnvironment, Fmi2Status};
 use super::state;
 use crate::model::geometry::{CasingModel, Geometry, TorsionBc};
 use crate::model::{Dof, Structure};
-use crate::sim::{self, MAX_RUB_STIFFNESS, MAX_SPEED, MIN_STEP, SimConfig, SimError, Simulation};
+use crate::sim::{
+    self, InputValues, MAX_RUB_STIFFNESS, MAX_SPEED, MIN_STEP, SimConfig, SimError, Simulation,
+};
 use crate::vars::GUID;
 use crate::vars::table::{
     Axis, BEARINGS, CASING_NODES, Causality, Comp, DISCS, HP_NODES, LOG_CATEGORIES, LP_NODES, Part,
@@ -460,7 +462,7 @@ impl Instance {
         self.values[i] = v.clone();
         self.explicit[i] = true;
         match self.fsm {
-            Fsm::StepComplete => self.apply_live(s.var, &v),
+            Fsm::StepComplete => self.apply_live(s.var, &v)?,
             _ => {
                 self.dirty = true;
                 // A speed set with fmi2SetReal holds from now on: its derivative is dropped.
@@ -475,35 +477,30 @@ impl Instance {
     }
 
     /// Apply an input or tunable parameter to the running simulation.
-    fn apply_live(&mut self, var: Var, v: &Value) {
-        let t = self.time;
-        let Some(sim) = self.sim.as_mut() else { return };
+    fn apply_live(&mut self, var: Var, v: &Value) -> R<()> {
+        let Some(sim) = self.sim.as_mut() else {
+            return Ok(());
+        };
+        let sim_error = |e: SimError| (Fmi2Status::Error, e.to_string());
+        let mut rub = sim.rub_settings();
         match (var, v) {
             (Var::Speed(r), Value::Real(x)) => {
-                let mut speed = sim.inputs.speed;
-                let mut rate = sim.inputs.speed_rate;
-                // Re-base the other spool's ramp at the current time.
-                for k in 0..2 {
-                    speed[k] += rate[k] * (t - sim.inputs.t_set);
-                }
-                speed[r as usize] = *x;
-                rate[r as usize] = 0.0;
                 self.rates[r as usize] = 0.0;
-                sim.set_speeds(t, speed, rate);
+                return sim.set_speed(rotor_structure(r), *x).map_err(sim_error);
             }
             (Var::Unbalance(k), Value::Real(x)) => {
                 self.rates[2 + k] = 0.0;
-                sim.set_unbalance(k, t, *x);
+                return sim.set_unbalance(k, *x).map_err(sim_error);
             }
-            (Var::RubEnabled, Value::Boolean(b)) => sim.rub.enabled = *b && sim.model.rub.is_some(),
-            (Var::RubStiffness, Value::Real(x)) => sim.rub.law.stiffness = *x,
-            (Var::RubFriction, Value::Real(x)) => sim.rub.law.friction = *x,
-            (Var::RubClearance, Value::Real(x)) => sim.rub.law.clearance = *x,
-            (Var::RubOffset(a), Value::Real(x)) => sim.rub.law.offset[axis(a)] = *x,
-            (Var::RubRegularisation, Value::Real(x)) => sim.rub.law.regularisation = *x,
-            _ => {}
+            (Var::RubEnabled, Value::Boolean(b)) => rub.enabled = *b,
+            (Var::RubStiffness, Value::Real(x)) => rub.law.stiffness = *x,
+            (Var::RubFriction, Value::Real(x)) => rub.law.friction = *x,
+            (Var::RubClearance, Value::Real(x)) => rub.law.clearance = *x,
+            (Var::RubOffset(a), Value::Real(x)) => rub.law.offset[axis(a)] = *x,
+            (Var::RubRegularisation, Value::Real(x)) => rub.law.regularisation = *x,
+            _ => return Ok(()),
         }
-        sim.mark_inputs_changed();
+        sim.set_rub_settings(rub).map_err(sim_error)
     }
 
     /// fmi2SetRealInputDerivatives for one input (order 1 only).
@@ -533,18 +530,11 @@ impl Instance {
         if self.fsm == Fsm::StepComplete
             && let Some(sim) = self.sim.as_mut()
         {
-            let t = self.time;
-            if slot < 2 {
-                let mut speed = sim.inputs.speed;
-                let mut rate = sim.inputs.speed_rate;
-                for k in 0..2 {
-                    speed[k] += rate[k] * (t - sim.inputs.t_set);
-                }
-                rate[slot] = value;
-                sim.set_speeds(t, speed, rate);
-            } else {
-                sim.set_unbalance_rate(slot - 2, t, value);
-            }
+            let done = match s.var {
+                Var::Speed(r) => sim.set_speed_rate(rotor_structure(r), value),
+                _ => sim.set_unbalance_rate(slot - 2, value),
+            };
+            done.map_err(|e| (Fmi2Status::Error, e.to_string()))?;
         } else {
             self.dirty = true;
         }
@@ -577,7 +567,7 @@ impl Instance {
                 node(st, n, c)
             }
             Var::Disc(k, c) => {
-                let d = &sim.model.discs[k];
+                let d = &sim.model().discs[k];
                 node(d.structure, d.node, c)
             }
             Var::RubPenetration => rub.penetration,
@@ -589,7 +579,7 @@ impl Instance {
             Var::BearingForce(j, a) => {
                 let (_, g) = interface();
                 let name = &g.bearings[j].name;
-                sim.model
+                sim.model()
                     .bearings
                     .iter()
                     .position(|b| &b.name == name)
@@ -597,7 +587,7 @@ impl Instance {
             }
             Var::RubTorque(r) => sim.rub_torque(rotor_structure(r)),
             Var::DriveTorque(r) => sim.drive_torque(rotor_structure(r)),
-            Var::Angle(r) => sim.state.phi[r as usize],
+            Var::Angle(r) => sim.angle(rotor_structure(r)),
             Var::VibrationEnergy => sim.energy(),
             _ => return Ok(self.values[vr as usize - 1].clone()),
         };
@@ -769,13 +759,14 @@ impl Instance {
         let unbalance: Vec<f64> = (0..DISCS)
             .map(|k| self.var_real(Var::Unbalance(k)))
             .collect();
-        let mut sim = Simulation::new(cfg, self.start_time, speed, Some(unbalance))
-            .map_err(|e| (Fmi2Status::Error, e.to_string()))?;
-        sim.set_speeds(self.start_time, speed, [self.rates[0], self.rates[1]]);
-        for k in 0..DISCS {
-            sim.set_unbalance_rate(k, self.start_time, self.rates[2 + k]);
-        }
-        Ok(sim)
+        let inputs = InputValues {
+            speed,
+            speed_rate: [self.rates[0], self.rates[1]],
+            unbalance,
+            unbalance_rate: self.rates[2..].to_vec(),
+        };
+        Simulation::new(cfg, self.start_time, inputs)
+            .map_err(|e| (Fmi2Status::Error, e.to_string()))
     }
 
     pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> R<()> {
@@ -826,10 +817,8 @@ impl Instance {
         }
         self.ensure_sim()?;
         let sim = self.sim.as_mut().expect("built");
-        sim.substeps(h)
-            .map_err(|e| (Fmi2Status::Error, e.to_string()))?;
         let was_in_contact = sim.rub_state().in_contact;
-        match sim.advance(from, h) {
+        match sim.advance(h) {
             Ok(()) => {
                 self.time = from + h;
                 self.last_successful_time = self.time;
@@ -847,6 +836,10 @@ impl Instance {
                     );
                 }
                 Ok(())
+            }
+            // Refused before anything changed: the step is an error, not a discard.
+            Err(e @ (SimError::StepTooShort { .. } | SimError::TooManySubsteps { .. })) => {
+                Err((Fmi2Status::Error, e.to_string()))
             }
             Err(e) => {
                 self.last_successful_time = sim.time();
@@ -917,7 +910,7 @@ impl Instance {
         let sim_state = if self.dirty {
             None
         } else {
-            self.sim.as_ref().map(|s| s.state_to_vec())
+            self.sim.as_ref().map(|s| s.snapshot())
         };
         Ok(state::encode(&state::Saved {
             guid: GUID.to_string(),
@@ -1000,7 +993,7 @@ impl Instance {
                 }
             }
             let sim = self.sim.as_mut().expect("built");
-            if let Err(e) = sim.state_from_vec(x) {
+            if let Err(e) = sim.restore(x) {
                 return error(format!("FMU state rejected: {e}"));
             }
             self.dirty = false;
