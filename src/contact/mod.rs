@@ -24,6 +24,13 @@ use nalgebra::{Matrix2, SMatrix, SVector, Vector2};
 pub type Vec5 = SVector<f64, 5>;
 pub type Mat5 = SMatrix<f64, 5, 5>;
 
+/// A step is refused when the rub penetration exceeds this many clearances and
+/// [`PENETRATION_LIMIT_FLOOR`]: the penalty law models local contact deformation, orders of
+/// magnitude below the clearance (14 um against 100 um at the Table 2 peak).
+pub const PENETRATION_LIMIT_FACTOR: f64 = 10.0;
+/// Penetration (m) below which no step is refused, however small the clearance.
+pub const PENETRATION_LIMIT_FLOOR: f64 = 1e-3;
+
 /// Parameters of one rub pair.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RubLaw {
@@ -59,6 +66,12 @@ pub struct RubState {
 }
 
 impl RubLaw {
+    /// The largest penetration (m) the penalty law is trusted with:
+    /// [`PENETRATION_LIMIT_FACTOR`] clearances, at least [`PENETRATION_LIMIT_FLOOR`].
+    pub fn penetration_limit(&self) -> f64 {
+        (PENETRATION_LIMIT_FACTOR * self.clearance).max(PENETRATION_LIMIT_FLOOR)
+    }
+
     /// Eccentricity e = |(x_m, y_m)|.
     pub fn eccentricity(&self) -> f64 {
         self.offset[0].hypot(self.offset[1])

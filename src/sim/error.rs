@@ -1,0 +1,144 @@
+//! Why a simulation could not be built, stepped or restored, with the data behind it; each
+//! message says what to change.
+
+use std::fmt;
+
+use super::config::MAX_SUBSTEPS;
+use super::limits::MIN_STEP;
+use crate::contact::{PENETRATION_LIMIT_FACTOR, PENETRATION_LIMIT_FLOOR};
+use crate::model::ModelError;
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum SimError {
+    Model(ModelError),
+    Config {
+        name: String,
+        value: f64,
+        reason: String,
+    },
+    /// Newton on the contact DOFs did not converge.
+    NewtonDiverged {
+        t: f64,
+        iterations: usize,
+        residual: f64,
+    },
+    /// The state became non-finite or absurdly large.
+    Diverged {
+        t: f64,
+        max_displacement: f64,
+    },
+    /// The disc went absurdly far into the casing: the penalty law is outside its range.
+    Penetration {
+        t: f64,
+        penetration: f64,
+        clearance: f64,
+        stiffness: f64,
+    },
+    /// The initial state (rest or the linear steady response) is not finite.
+    NonFiniteStart,
+    /// A communication step would need more internal steps than [`MAX_SUBSTEPS`].
+    TooManySubsteps {
+        h_comm: f64,
+        step: f64,
+    },
+    /// A communication step shorter than [`MIN_STEP`].
+    StepTooShort {
+        h_comm: f64,
+    },
+    /// The effective matrix could not be factorised.
+    Singular {
+        h: f64,
+    },
+    BadState(String),
+}
+
+impl fmt::Display for SimError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            SimError::Model(e) => e.fmt(f),
+            SimError::Config {
+                name,
+                value,
+                reason,
+            } => write!(f, "`{name}` = {value}: {reason}"),
+            SimError::NewtonDiverged {
+                t,
+                iterations,
+                residual,
+            } => write!(
+                f,
+                "the rub contact iteration did not converge at t = {} s ({iterations} iterations, \
+                 residual {residual:.3e} m): reduce `solver.step` or `rub.stiffness`",
+                time(*t)
+            ),
+            SimError::Diverged {
+                t,
+                max_displacement,
+            } => write!(
+                f,
+                "the response diverged at t = {} s (displacement {max_displacement:.3e} m): check \
+                 the speeds, unbalances and rub stiffness, or reduce `solver.step`",
+                time(*t)
+            ),
+            SimError::Penetration {
+                t,
+                penetration,
+                clearance,
+                stiffness,
+            } => write!(
+                f,
+                "the rub penetration reached {penetration:.3e} m at t = {} s, more than \
+                 {PENETRATION_LIMIT_FACTOR} times the clearance {clearance:.3e} m (and more than \
+                 {PENETRATION_LIMIT_FLOOR} m): the penalty rub law is far outside its range; \
+                 lower the unbalances or the speeds, or raise `rub.stiffness` (now \
+                 {stiffness:.3e} N/m)",
+                time(*t)
+            ),
+            SimError::NonFiniteStart => write!(
+                f,
+                "the initial state is not finite: the stiffness, damping and mass parameters \
+                 give no usable linear system at these speeds"
+            ),
+            SimError::TooManySubsteps { h_comm, step } => write!(
+                f,
+                "a communication step of {h_comm:e} s needs {:.3e} internal steps of \
+                 `solver.step` = {step:e} s, more than {MAX_SUBSTEPS:e}: use shorter \
+                 communication steps",
+                h_comm / step
+            ),
+            SimError::StepTooShort { h_comm } => write!(
+                f,
+                "a communication step of {h_comm:e} s is shorter than {MIN_STEP:e} s, the \
+                 shortest step the integrator takes: merge it into the next step"
+            ),
+            SimError::Singular { h } => {
+                write!(
+                    f,
+                    "the effective matrix for the internal step {h:e} s cannot be factorised \
+                     (singular or not finite): check the bearing stiffness and damping, \
+                     `damping.alpha`, `damping.beta` and `solver.step`"
+                )
+            }
+            SimError::BadState(s) => write!(f, "invalid simulation state: {s}"),
+        }
+    }
+}
+
+impl std::error::Error for SimError {}
+
+impl From<ModelError> for SimError {
+    fn from(e: ModelError) -> Self {
+        SimError::Model(e)
+    }
+}
+
+/// A time or step size for a message: rounded to 10 significant digits, so that the binary
+/// rounding of sums of steps (0.6384000000000004, 9.999999999998899e-5) does not show.
+pub fn time(x: f64) -> String {
+    let rounded: f64 = format!("{x:.9e}").parse().unwrap_or(x);
+    if rounded == 0.0 || (1e-4..1e7).contains(&rounded.abs()) {
+        format!("{rounded}")
+    } else {
+        format!("{rounded:e}")
+    }
+}
