@@ -18,8 +18,19 @@
 //! `v_s = (Omega + theta_d') R_d + (v_d - v_c) . t`, and the friction `F_T = mu F_N s(v_s)` with
 //! `s(v) = v / sqrt(v^2 + v_eps^2)` acts on the disc as `-F_T t` at the rim, so the disc also gets
 //! the torque `-F_T R_d` about +z; the casing gets `+F_T t`.
+//!
+//! # In the implicit step
+//!
+//! [`RubElement`] binds the law to the model (the free DOF of each contact coordinate, the load
+//! columns of the contact forces, the spool spinning the disc) as a
+//! [`NonlinearElement`] of the integrator: forces with the exact stiffness and damping tangents
+//! (no mass part), acting while in contact, refused beyond the penetration limit.
+
+use std::ops::Range;
 
 use nalgebra::{Matrix2, SMatrix, SVector, Vector2};
+
+use crate::solver::{ElementContext, ElementResponse, LocalMotion, NonlinearElement, OutOfRange};
 
 pub type Vec5 = SVector<f64, 5>;
 pub type Mat5 = SMatrix<f64, 5, 5>;
@@ -160,6 +171,96 @@ impl RubLaw {
             friction_force: ft,
             sliding_velocity: vs,
             in_contact: true,
+        }
+    }
+}
+
+/// Where a rub pair sits in the model.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RubPlacement {
+    /// Free DOF index of `[x_d, y_d, theta_d, x_c, y_c]` (`None` for a constrained one).
+    pub dofs: [Option<usize>; 5],
+    /// First of the five load columns of the contact forces.
+    pub first_column: usize,
+    /// Spool (0 LP, 1 HP) whose speed spins the disc.
+    pub spool: usize,
+}
+
+impl RubPlacement {
+    /// The contact coordinates and their velocities in the free-DOF vectors u, v.
+    pub fn gather(&self, u: &[f64], v: &[f64]) -> (Vec5, Vec5) {
+        let pick = |x: &[f64], j: usize| self.dofs[j].and_then(|i| x.get(i)).map_or(0.0, |x| *x);
+        (
+            Vec5::from_fn(|j, _| pick(u, j)),
+            Vec5::from_fn(|j, _| pick(v, j)),
+        )
+    }
+}
+
+/// The rub law of one pair as a nonlinear element of the implicit step; it keeps the state of
+/// its last evaluation.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RubElement {
+    law: RubLaw,
+    at: RubPlacement,
+    last: RubState,
+}
+
+impl RubElement {
+    pub fn new(law: RubLaw, at: RubPlacement) -> Self {
+        Self {
+            law,
+            at,
+            last: RubState::default(),
+        }
+    }
+
+    /// The state of the last evaluation (after a converged step, the step's end).
+    pub fn state(&self) -> &RubState {
+        &self.last
+    }
+}
+
+impl NonlinearElement for RubElement {
+    fn dofs(&self) -> &[Option<usize>] {
+        &self.at.dofs
+    }
+
+    fn load_columns(&self) -> Range<usize> {
+        self.at.first_column..self.at.first_column + 5
+    }
+
+    fn evaluate(
+        &mut self,
+        x: &LocalMotion<'_>,
+        ctx: &ElementContext,
+        out: &mut ElementResponse<'_>,
+    ) -> bool {
+        let local = |v: &[f64]| Vec5::from_fn(|j, _| v.get(j).copied().unwrap_or(0.0));
+        let spin = ctx.omega.get(self.at.spool).copied().unwrap_or(0.0);
+        let g = self.law.evaluate(&local(x.q), &local(x.qd), spin);
+        for (dst, src) in [
+            (&mut *out.force, g.force.as_slice()),
+            (&mut *out.stiffness, g.stiffness.as_slice()),
+            (&mut *out.damping, g.damping.as_slice()),
+        ] {
+            for (d, s) in dst.iter_mut().zip(src) {
+                *d = *s;
+            }
+        }
+        self.last = g;
+        g.in_contact
+    }
+
+    fn check(&self) -> Result<(), OutOfRange> {
+        let limit = self.law.penetration_limit();
+        if self.last.penetration > limit {
+            Err(OutOfRange {
+                value: self.last.penetration,
+                limit,
+            })
+        } else {
+            Ok(())
         }
     }
 }

@@ -13,16 +13,14 @@
 use faer::Mat;
 
 use super::inputs::Inputs;
+use crate::contact::RubPlacement;
 use crate::model::{Dof, Model, Structure, TorsionBc};
 
-/// The rub pair's DOFs in the free numbering, and the load columns of its forces.
+/// The rub pair's DOFs in the free numbering and the load columns of its forces, and the
+/// rotor its disc sits on.
 #[derive(Debug, Clone)]
 pub(super) struct RubDofs {
-    /// Free DOF index of `[x_d, y_d, theta_d, x_c, y_c]` (`None` for a clamped twist).
-    pub dof: [Option<usize>; 5],
-    /// First load column of the contact forces in B.
-    pub col: usize,
-    /// The rotor the rub disc sits on.
+    pub at: RubPlacement,
     pub rotor: Structure,
 }
 
@@ -78,17 +76,21 @@ pub(super) fn load_columns(model: &Model) -> (Mat<f64>, Option<RubDofs>) {
             }
         }
         RubDofs {
-            dof,
-            col,
+            at: RubPlacement {
+                dofs: dof,
+                first_column: col,
+                spool: rotor_index(d.structure),
+            },
             rotor: d.structure,
         }
     });
     (b, rub_dofs)
 }
 
-/// Write the unbalance load amplitudes at time t for the given spool angles, speeds and
-/// accelerations into the first `2 * discs` entries of p.
-pub(super) fn unbalance_loads(
+/// The load amplitudes known before a step, at time t for the given spool angles, speeds and
+/// accelerations: the unbalance forces, and zero in the rub's columns after them (its forces
+/// are solved for in the step).
+pub(super) fn external_loads(
     p: &mut Mat<f64>,
     model: &Model,
     inputs: &Inputs,
@@ -105,5 +107,8 @@ pub(super) fn unbalance_loads(
         let (s, c) = ang.sin_cos();
         p[(2 * k, 0)] = u * (w * w * c + al * s);
         p[(2 * k + 1, 0)] = u * (w * w * s - al * c);
+    }
+    for j in 2 * model.discs.len()..p.nrows() {
+        p[(j, 0)] = 0.0;
     }
 }

@@ -29,9 +29,12 @@ use faer::{Accum, Mat, Par, Side};
 
 use crate::analysis::modal::Speeds;
 use crate::analysis::response::unbalance_response;
-use crate::contact::{Mat5, RubLaw, RubState, Vec5};
+use crate::contact::{RubElement, RubLaw, RubState};
 use crate::model::{Dof, Model, ModelOptions, TorsionBc};
-use crate::solver::{Factorization, Hht, LinearSystem, Workspace, linear_predictor};
+use crate::solver::{
+    ElementContext, FactorError, Hht, Integrator, LinearSystem, NonlinearElement, Settings, Step,
+    StepError,
+};
 use inputs::{Inputs, SPEED_NAMES, check_rub_law, check_speed};
 use loads::{RubDofs, rotor_index};
 use state::State;
@@ -45,26 +48,15 @@ pub use error::{SimError, time};
 pub use inputs::{InputValues, RubSettings};
 pub use limits::{MAX_RUB_STIFFNESS, MAX_SPEED, MIN_STEP};
 
-/// Newton iterations allowed per sub-step before the step is refused.
-const NEWTON_MAX_ITER: usize = 40;
-/// Speed (rad/s) below which the refactorisation threshold stops shrinking.
-const REFACTOR_FLOOR: f64 = 10.0;
-
 pub struct Simulation {
     model: Model,
     config: SimConfig,
-    hht: Hht,
     b: Mat<f64>,
     rub_dofs: Option<RubDofs>,
     rub: RubSettings,
     inputs: Inputs,
     state: State,
-    /// Two cached factorisations (step sizes / speeds), and the less recently used slot.
-    cache: Vec<Factorization>,
-    lru: usize,
-    ws: Workspace,
-    p_next: Mat<f64>,
-    q: Mat<f64>,
+    integrator: Integrator,
     /// Each rotor's clamped drive DOF in the full numbering (for its reaction).
     clamps: [Option<usize>; 2],
     /// M^-1, to restart the accelerations when the inputs jump.
@@ -75,11 +67,40 @@ pub struct Simulation {
     inputs_changed: bool,
 }
 
+/// The model's matrices and the load columns as the integrator's linear system.
+fn linear_system<'a>(model: &'a Model, b: &'a Mat<f64>) -> LinearSystem<'a> {
+    LinearSystem {
+        m: &model.m,
+        k: &model.k,
+        c: &model.c,
+        g_lp: &model.g_lp,
+        g_hp: &model.g_hp,
+        b,
+    }
+}
+
 impl Simulation {
     /// Build the model and the integrator; the state starts at rest (or in the linear steady
     /// state) at `t0` with the given inputs and their rates. The rub settings come from the
     /// configuration (the geometry's rub pair and `rub_enabled`).
     pub fn new(config: SimConfig, t0: f64, inputs: InputValues) -> Result<Self, SimError> {
+        let model = Model::build(
+            &config.geometry,
+            ModelOptions {
+                casing: config.casing,
+                torsion: config.torsion,
+            },
+        )?;
+        Self::with_model(config, model, t0, inputs)
+    }
+
+    /// [`Self::new`] for a model already built from the configuration.
+    fn with_model(
+        config: SimConfig,
+        model: Model,
+        t0: f64,
+        inputs: InputValues,
+    ) -> Result<Self, SimError> {
         if !t0.is_finite() {
             return Err(SimError::Config {
                 name: "start time".into(),
@@ -101,13 +122,6 @@ impl Simulation {
                 reason: "must lie in [-1/3, 0]".into(),
             });
         }
-        let model = Model::build(
-            &config.geometry,
-            ModelOptions {
-                casing: config.casing,
-                torsion: config.torsion,
-            },
-        )?;
         let n = model.n();
         let (b, rub_dofs) = loads::load_columns(&model);
         let m_cols = b.ncols();
@@ -139,21 +153,32 @@ impl Simulation {
                 clamps[rotor_index(s)] = model.layout.full_dof(s, dn - 1, Dof::Rz);
             }
         }
-        let hht = Hht {
-            alpha: config.hht_alpha,
+        let settings = Settings {
+            hht: Hht {
+                alpha: config.hht_alpha,
+            },
+            refactor_relative: config.refactor_relative,
+            max_displacement: DIVERGED_DISPLACEMENT,
         };
+        // The integrator's buffers are sized for the rub element, enabled or not.
+        let sizing = rub_dofs.as_ref().map(|rd| RubElement::new(rub.law, rd.at));
+        let elements: Vec<&dyn NonlinearElement> =
+            sizing.iter().map(|e| e as &dyn NonlinearElement).collect();
+        let integrator = Integrator::new(
+            &linear_system(&model, &b),
+            settings,
+            config.step,
+            inputs.speed,
+            &elements,
+        )
+        .map_err(|e| step_error(&model, &rub, e, t0))?;
         let mut sim = Simulation {
-            hht,
             b,
             rub_dofs,
             rub,
             state: State::rest(t0, inputs.speed, n, m_cols),
             inputs,
-            cache: Vec::with_capacity(2),
-            lru: 1,
-            ws: Workspace::new(n),
-            p_next: Mat::zeros(m_cols, 1),
-            q: Mat::zeros(m_cols, 1),
+            integrator,
             clamps,
             m_inv: Mat::zeros(n, n),
             r0: Mat::zeros(n, 1),
@@ -167,15 +192,16 @@ impl Simulation {
 
     /// Compute the initial state at the current time from the current inputs: rest or the
     /// linear steady state, the loads, contact forces and consistent accelerations (as after an
-    /// input jump, [`Self::restart_loads`]), and the integrator for the default step.
+    /// input jump, [`Self::restart_loads`]).
     fn initialise(&mut self) -> Result<(), SimError> {
         for (name, v) in SPEED_NAMES.into_iter().zip(self.inputs.speed) {
             check_speed(name, v)?;
         }
         let n = self.model.n();
         self.state.omega = self.inputs.speed;
-        self.state.u.fill(0.0);
-        self.state.v.fill(0.0);
+        let x = &mut self.state.x;
+        x.u.fill(0.0);
+        x.v.fill(0.0);
         if self.config.start_steady {
             let speeds = Speeds {
                 lp: self.state.omega[0],
@@ -191,8 +217,8 @@ impl Simulation {
             // x(t) = Re(X e^{i w (t - t0)}) with the spool angles zero at t0.
             for i in 0..n {
                 let (xl, xh) = (r.lp.x[i], r.hp.x[i]);
-                self.state.u[(i, 0)] = xl.re + xh.re;
-                self.state.v[(i, 0)] = -(r.lp.omega * xl.im + r.hp.omega * xh.im);
+                x.u[(i, 0)] = xl.re + xh.re;
+                x.v[(i, 0)] = -(r.lp.omega * xl.im + r.hp.omega * xh.im);
             }
         }
         let llt = self
@@ -204,74 +230,22 @@ impl Simulation {
         // M a0 = B p0 - D v0 - K u0.
         self.restart_loads()?;
         let finite = |m: &Mat<f64>| m.col_as_slice(0).iter().all(|x| x.is_finite());
-        if !(finite(&self.state.u) && finite(&self.state.v) && finite(&self.state.a)) {
+        let x = &self.state.x;
+        if !(finite(&x.u) && finite(&x.v) && finite(&x.a)) {
             return Err(SimError::NonFiniteStart);
         }
-        self.cache.clear();
-        self.factor(self.config.step, self.state.omega)?;
-        // The second slot, so that later refactorisations reuse memory instead of allocating.
-        let spare = self.cache[0].clone();
-        self.cache.push(spare);
-        self.lru = 1;
         Ok(())
-    }
-
-    /// A factorisation for step h at the given speeds: a cached one, or the least recently
-    /// used of the two slots refactorised in place (no allocation after initialisation).
-    fn factor(&mut self, h: f64, omega: [f64; 2]) -> Result<usize, SimError> {
-        if let Some(i) = self
-            .cache
-            .iter()
-            .position(|f| f.matches(h, omega[0], omega[1]))
-        {
-            return Ok(i);
-        }
-        let sys = LinearSystem {
-            m: &self.model.m,
-            k: &self.model.k,
-            c: &self.model.c,
-            g_lp: &self.model.g_lp,
-            g_hp: &self.model.g_hp,
-            b: &self.b,
-        };
-        if self.cache.len() < 2 {
-            let f = Factorization::new(&sys, self.hht, h, omega[0], omega[1])
-                .ok_or(SimError::Singular { h })?;
-            self.cache.push(f);
-            return Ok(self.cache.len() - 1);
-        }
-        let slot = self.lru;
-        if !self.cache[slot].refactor(&sys, self.hht, h, omega[0], omega[1]) {
-            return Err(SimError::Singular { h });
-        }
-        Ok(slot)
-    }
-
-    /// The rub pair's contact DOF displacements and velocities in the state u, v.
-    fn contact_q(&self, u: &Mat<f64>, v: &Mat<f64>) -> Option<(Vec5, Vec5)> {
-        let rd = self.rub_dofs.as_ref()?;
-        let mut q = Vec5::zeros();
-        let mut qd = Vec5::zeros();
-        for (j, i) in rd.dof.iter().enumerate() {
-            if let Some(i) = *i {
-                q[j] = u[(i, 0)];
-                qd[j] = v[(i, 0)];
-            }
-        }
-        Some((q, qd))
     }
 
     /// The rub pair's state at the current state, if the rub is enabled and in contact.
     fn contact_at_state(&self) -> Option<RubState> {
-        if !self.rub.enabled {
-            return None;
-        }
-        let (q, qd) = self.contact_q(&self.state.u, &self.state.v)?;
-        let spin = self
-            .rub_dofs
-            .as_ref()
-            .map_or(0.0, |r| self.state.omega[rotor_index(r.rotor)]);
-        let g = self.rub.law.evaluate(&q, &qd, spin);
+        let rd = self.rub_dofs.as_ref().filter(|_| self.rub.enabled)?;
+        let x = &self.state.x;
+        let (q, qd) = rd.at.gather(x.u.col_as_slice(0), x.v.col_as_slice(0));
+        let g = self
+            .rub
+            .law
+            .evaluate(&q, &qd, self.state.omega[rd.at.spool]);
         g.in_contact.then_some(g)
     }
 
@@ -307,7 +281,7 @@ impl Simulation {
         }
     }
 
-    /// One integrator step of size h ending at t1.
+    /// One integrator step of size h ending at t1; on an error the state is unchanged.
     fn substep(&mut self, h: f64, t1: f64) -> Result<(), SimError> {
         let (omega1, accel) = self.inputs.speeds_at(t1);
         for (name, v) in SPEED_NAMES.into_iter().zip(omega1) {
@@ -317,186 +291,54 @@ impl Simulation {
             self.restart_loads()?;
         }
         let omega0 = self.state.omega;
-        // Refactorise when a speed has moved away from the factorised one.
-        let idx = {
-            let near = |f: &Factorization| {
-                f.h == h
-                    && (0..2).all(|r| {
-                        let fo = [f.omega_lp, f.omega_hp][r];
-                        (omega1[r] - fo).abs()
-                            <= self.config.refactor_relative * fo.abs().max(REFACTOR_FLOOR)
-                    })
-            };
-            match self.cache.iter().rposition(near) {
-                Some(i) => i,
-                None => self.factor(h, omega1)?,
-            }
-        };
-        self.lru = 1 - idx.min(1);
-        let alpha = self.hht.alpha;
         let phi1 = [
             self.state.phi[0] + 0.5 * h * (omega0[0] + omega1[0]),
             self.state.phi[1] + 0.5 * h * (omega0[1] + omega1[1]),
         ];
-        let mut p1 = std::mem::replace(&mut self.p_next, Mat::new());
-        loads::unbalance_loads(&mut p1, &self.model, &self.inputs, t1, phi1, omega1, accel);
-        let m_cols = self.b.ncols();
-        let ncontact_start = 2 * self.model.discs.len();
-        for j in 0..m_cols {
-            let prev = self.state.p[(j, 0)];
-            // Contact amplitudes at t1 are solved for below; their (1 + alpha) part enters there.
-            let next = if j >= ncontact_start { 0.0 } else { p1[(j, 0)] };
-            self.q[(j, 0)] = (1.0 + alpha) * next - alpha * prev;
-        }
-        {
-            let f = &self.cache[idx];
-            linear_predictor(
-                f,
-                self.hht,
-                &mut self.ws,
-                &self.state.u,
-                &self.state.v,
-                &self.state.a,
-                &self.q,
-                (omega0[0], omega0[1]),
-                (omega1[0], omega1[1]),
-            );
-        }
-        let beta = self.hht.beta();
-        let gamma = self.hht.gamma();
-        let (c0, c1) = (1.0 / (beta * h * h), gamma / (beta * h));
-
-        let mut rub_state = RubState::default();
-        if self.rub.enabled
-            && let Some(rd) = self.rub_dofs.clone()
-        {
-            let f = &self.cache[idx];
-            let get = |m: &Mat<f64>, j: usize| rd.dof[j].map_or(0.0, |i| m[(i, 0)]);
-            let z_lin = Vec5::from_fn(|j, _| get(&self.ws.u_lin, j));
-            let ut = Vec5::from_fn(|j, _| get(&self.ws.ut, j));
-            let vt = Vec5::from_fn(|j, _| get(&self.ws.vt, j));
-            let pcc = Mat5::from_fn(|i, j| {
-                rd.dof[i].map_or(0.0, |r| f.pb[(r, rd.col + j)]) * (1.0 + alpha)
-            });
-            let spin = omega1[rotor_index(rd.rotor)];
-            let law = self.rub.law;
-            let eval = |z: &Vec5| law.evaluate(z, &(vt + (z - ut) * c1), spin);
-            let residual = |z: &Vec5, g: &RubState| z - z_lin - pcc * g.force;
-            // Start from the linear prediction plus last step's contact force.
-            let prev_g = Vec5::from_fn(|j, _| self.state.p[(rd.col + j, 0)]);
-            let mut z = z_lin + pcc * prev_g;
-            let mut g = eval(&z);
-            let mut r = residual(&z, &g);
-            if !g.in_contact && !self.state.rub.in_contact {
-                // No contact predicted: the linear step stands if it stays out of contact.
-                z = z_lin;
-                g = eval(&z);
-                r = residual(&z, &g);
-            }
-            let tol = |z: &Vec5| 1e-12 + 1e-10 * z.norm();
-            let mut it = 0;
-            while r.norm() > tol(&z) {
-                it += 1;
-                if it > NEWTON_MAX_ITER || !r.norm().is_finite() {
-                    self.p_next = p1;
-                    return Err(SimError::NewtonDiverged {
-                        t: t1,
-                        iterations: it - 1,
-                        residual: r.norm(),
-                    });
-                }
-                let jac = Mat5::identity() + pcc * (g.stiffness + g.damping * c1);
-                let Some(dz) = jac.lu().solve(&(-r)) else {
-                    self.p_next = p1;
-                    return Err(SimError::NewtonDiverged {
-                        t: t1,
-                        iterations: it,
-                        residual: r.norm(),
-                    });
-                };
-                // Backtracking: the law is only piecewise smooth (contact onset).
-                let mut lambda = 1.0;
-                loop {
-                    let zn = z + dz * lambda;
-                    let gn = eval(&zn);
-                    let rn = residual(&zn, &gn);
-                    if rn.norm() < r.norm() || lambda < 1e-3 {
-                        z = zn;
-                        g = gn;
-                        r = rn;
-                        break;
-                    }
-                    lambda *= 0.5;
-                }
-            }
-            if g.penetration > law.penetration_limit() {
-                self.p_next = p1;
-                return Err(SimError::Penetration {
-                    t: t1,
-                    penetration: g.penetration,
-                    clearance: law.clearance,
-                    stiffness: law.stiffness,
-                });
-            }
-            for j in 0..5 {
-                p1[(rd.col + j, 0)] = g.force[j];
-            }
-            // u1 = u_lin + (1 + alpha) S^-1 B_c g.
-            let out = self.ws.u_lin.col_as_slice_mut(0);
-            for j in 0..5 {
-                let gj = (1.0 + alpha) * g.force[j];
-                if gj != 0.0 {
-                    for (o, p) in out.iter_mut().zip(f.pb.col_as_slice(rd.col + j)) {
-                        *o += p * gj;
-                    }
-                }
-            }
-            rub_state = g;
-        } else if let Some(rd) = &self.rub_dofs {
-            for j in 0..5 {
-                p1[(rd.col + j, 0)] = 0.0;
-            }
-        }
-
-        // Commit after the divergence check, so a failed step leaves the state untouched.
-        let mut max_u: f64 = 0.0;
-        let mut finite = true;
-        for &u in self.ws.u_lin.col_as_slice(0) {
-            finite &= u.is_finite();
-            max_u = max_u.max(u.abs());
-        }
-        if !finite || max_u > DIVERGED_DISPLACEMENT {
-            self.p_next = p1;
-            return Err(SimError::Diverged {
+        loads::external_loads(
+            self.integrator.next_loads(),
+            &self.model,
+            &self.inputs,
+            t1,
+            phi1,
+            omega1,
+            accel,
+        );
+        let step = Step {
+            h,
+            omega0,
+            end: ElementContext {
                 t: t1,
-                max_displacement: max_u,
-            });
-        }
-        {
-            let (ul, ut, vt) = (
-                self.ws.u_lin.col_as_slice(0),
-                self.ws.ut.col_as_slice(0),
-                self.ws.vt.col_as_slice(0),
-            );
-            let u = self.state.u.col_as_slice_mut(0);
-            u.copy_from_slice(ul);
-            let a = self.state.a.col_as_slice_mut(0);
-            for i in 0..ul.len() {
-                a[i] = c0 * (ul[i] - ut[i]);
+                phi: phi1,
+                omega: omega1,
+                accel,
+            },
+            acted: self.state.rub.in_contact,
+        };
+        let mut rub = match &self.rub_dofs {
+            Some(rd) if self.rub.enabled => Some(RubElement::new(self.rub.law, rd.at)),
+            _ => None,
+        };
+        let mut one: [&mut dyn NonlinearElement; 1];
+        let elements: &mut [&mut dyn NonlinearElement] = match rub.as_mut() {
+            Some(e) => {
+                one = [e];
+                &mut one
             }
-            let (a, v) = (
-                self.state.a.col_as_slice(0),
-                self.state.v.col_as_slice_mut(0),
-            );
-            for i in 0..ul.len() {
-                v[i] = vt[i] + gamma * h * a[i];
-            }
-        }
-        self.p_next = std::mem::replace(&mut self.state.p, p1);
+            None => &mut [],
+        };
+        self.integrator
+            .step(
+                &linear_system(&self.model, &self.b),
+                &mut self.state.x,
+                &step,
+                elements,
+            )
+            .map_err(|e| step_error(&self.model, &self.rub, e, t1))?;
         self.state.t = t1;
         self.state.phi = phi1;
         self.state.omega = omega1;
-        self.state.rub = rub_state;
+        self.state.rub = rub.map_or_else(RubState::default, |e| *e.state());
         Ok(())
     }
 
@@ -509,9 +351,8 @@ impl Simulation {
             check_speed(name, v)?;
         }
         self.state.omega = omega0;
-        let mut p = std::mem::replace(&mut self.state.p, Mat::new());
-        loads::unbalance_loads(
-            &mut p,
+        loads::external_loads(
+            &mut self.state.x.p,
             &self.model,
             &self.inputs,
             t0,
@@ -519,51 +360,43 @@ impl Simulation {
             omega0,
             accel0,
         );
-        self.state.p = p;
         self.state.rub = RubState::default();
-        if let Some(rd) = &self.rub_dofs {
+        if let Some(g) = self.contact_at_state()
+            && let Some(rd) = &self.rub_dofs
+        {
+            let col = rd.at.first_column;
             for j in 0..5 {
-                self.state.p[(rd.col + j, 0)] = 0.0;
-            }
-        }
-        if let Some(g) = self.contact_at_state() {
-            let col = self
-                .rub_dofs
-                .as_ref()
-                .expect("contact needs a rub pair")
-                .col;
-            for j in 0..5 {
-                self.state.p[(col + j, 0)] = g.force[j];
+                self.state.x.p[(col + j, 0)] = g.force[j];
             }
             self.state.rub = g;
         }
-        let st = &self.state;
+        let x = &self.state.x;
         let m = &self.model;
         matmul(
             self.r0.as_mut(),
             Accum::Replace,
             self.b.as_ref(),
-            st.p.as_ref(),
+            x.p.as_ref(),
             1.0,
             Par::Seq,
         );
-        for (a, x, scale) in [
-            (&m.c, &st.v, -1.0),
-            (&m.g_lp, &st.v, -omega0[0]),
-            (&m.g_hp, &st.v, -omega0[1]),
-            (&m.k, &st.u, -1.0),
+        for (a, y, scale) in [
+            (&m.c, &x.v, -1.0),
+            (&m.g_lp, &x.v, -omega0[0]),
+            (&m.g_hp, &x.v, -omega0[1]),
+            (&m.k, &x.u, -1.0),
         ] {
             matmul(
                 self.r0.as_mut(),
                 Accum::Add,
                 a.as_ref(),
-                x.as_ref(),
+                y.as_ref(),
                 scale,
                 Par::Seq,
             );
         }
         matmul(
-            self.state.a.as_mut(),
+            self.state.x.a.as_mut(),
             Accum::Replace,
             self.m_inv.as_ref(),
             self.r0.as_ref(),
@@ -698,5 +531,41 @@ impl Simulation {
         self.state.rub = self.contact_at_state().unwrap_or_default();
         self.inputs_changed = r.pending;
         Ok(())
+    }
+}
+
+/// A refused step (or a failed factorisation at the build) as a simulation error at time t.
+fn step_error(model: &Model, rub: &RubSettings, e: StepError, t: f64) -> SimError {
+    match e {
+        StepError::Factor(f) => singular(model, f),
+        StepError::Newton {
+            iterations,
+            residual,
+        } => SimError::NewtonDiverged {
+            t,
+            iterations,
+            residual,
+        },
+        // The rub is the only nonlinear element.
+        StepError::OutOfRange { range, .. } => SimError::Penetration {
+            t,
+            penetration: range.value,
+            clearance: rub.law.clearance,
+            stiffness: rub.law.stiffness,
+        },
+        StepError::Diverged { max_displacement } => SimError::Diverged {
+            t,
+            max_displacement,
+        },
+        StepError::BadElement { element } => SimError::BadState(format!(
+            "nonlinear element {element} does not fit the model"
+        )),
+    }
+}
+
+/// A failed factorisation.
+fn singular(_model: &Model, e: FactorError) -> SimError {
+    match e {
+        FactorError::Pivot { h, .. } | FactorError::NotFinite { h } => SimError::Singular { h },
     }
 }

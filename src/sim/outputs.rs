@@ -29,9 +29,9 @@ pub(super) fn node_value(
         node
     };
     let vec = match which {
-        0 => &state.u,
-        1 => &state.v,
-        2 => &state.a,
+        0 => &state.x.u,
+        1 => &state.x.v,
+        2 => &state.x.a,
         _ => return 0.0,
     };
     model
@@ -62,9 +62,9 @@ pub(super) fn drive_torque(
     let full = &model.full;
     let mut r = 0.0;
     for (fi, &ff) in model.layout.full_of_free.iter().enumerate() {
-        r += full.m[(c, ff)] * state.a[(fi, 0)]
-            + full.c[(c, ff)] * state.v[(fi, 0)]
-            + full.k[(c, ff)] * state.u[(fi, 0)];
+        r += full.m[(c, ff)] * state.x.a[(fi, 0)]
+            + full.c[(c, ff)] * state.x.v[(fi, 0)]
+            + full.k[(c, ff)] * state.x.u[(fi, 0)];
     }
     r
 }
@@ -102,11 +102,12 @@ pub(super) fn angle(state: &State, spool: Structure) -> f64 {
 
 /// Vibration energy `v^T M v / 2 + u^T K u / 2` (J).
 pub(super) fn energy(model: &Model, state: &State) -> f64 {
-    let mv = &model.m * &state.v;
-    let ku = &model.k * &state.u;
+    let (u, v) = (&state.x.u, &state.x.v);
+    let mv = &model.m * v;
+    let ku = &model.k * u;
     let mut e = 0.0;
     for i in 0..model.n() {
-        e += 0.5 * (state.v[(i, 0)] * mv[(i, 0)] + state.u[(i, 0)] * ku[(i, 0)]);
+        e += 0.5 * (v[(i, 0)] * mv[(i, 0)] + u[(i, 0)] * ku[(i, 0)]);
     }
     e
 }

@@ -19,6 +19,7 @@ use super::error::SimError;
 use super::inputs::{Inputs, RubSettings, check_rub_law, check_speed};
 use super::state::State;
 use crate::contact::{RubLaw, RubState};
+use crate::solver::StepState;
 
 /// Numbers before u, and after p (speed inputs, rub settings and the flag), besides the
 /// `3 * discs` unbalance numbers.
@@ -39,10 +40,10 @@ pub(super) fn snapshot(
     let s = state;
     let i = inputs;
     let l = &rub.law;
-    let n = s.u.nrows();
-    let mut out = Vec::with_capacity(len(n, s.p.nrows(), i.unbalance.len()));
+    let x = &s.x;
+    let mut out = Vec::with_capacity(len(x.u.nrows(), x.p.nrows(), i.unbalance.len()));
     out.extend([s.t, s.phi[0], s.phi[1], s.omega[0], s.omega[1]]);
-    for m in [&s.u, &s.v, &s.a, &s.p] {
+    for m in [&x.u, &x.v, &x.a, &x.p] {
         out.extend_from_slice(m.col_as_slice(0));
     }
     out.extend([
@@ -167,12 +168,9 @@ pub(super) fn restore(
     Ok(Restored {
         state: State {
             t,
-            u,
-            v,
-            a,
+            x: StepState { u, v, a, p },
             phi: [p0, p1],
             omega: [w0, w1],
-            p,
             rub: RubState::default(),
         },
         inputs: Inputs {

@@ -2,21 +2,17 @@
 //! displacements, velocities, accelerations and load amplitudes (free DOF numbering, load
 //! columns of B), and the rub pair's state at that time.
 
-use faer::Mat;
-
 use crate::contact::RubState;
+use crate::solver::StepState;
 
 #[derive(Debug, Clone, PartialEq)]
 pub(super) struct State {
     pub t: f64,
-    pub u: Mat<f64>,
-    pub v: Mat<f64>,
-    pub a: Mat<f64>,
+    /// u, v, a and the load amplitudes (unbalance forces, then contact forces) at t.
+    pub x: StepState,
     /// Spool angles (rad) and speeds (rad/s) at t.
     pub phi: [f64; 2],
     pub omega: [f64; 2],
-    /// Load amplitudes at t (unbalance forces, then contact forces).
-    pub p: Mat<f64>,
     pub rub: RubState,
 }
 
@@ -25,12 +21,9 @@ impl State {
     pub fn rest(t: f64, omega: [f64; 2], n: usize, m: usize) -> Self {
         Self {
             t,
-            u: Mat::zeros(n, 1),
-            v: Mat::zeros(n, 1),
-            a: Mat::zeros(n, 1),
+            x: StepState::rest(n, m),
             phi: [0.0, 0.0],
             omega,
-            p: Mat::zeros(m, 1),
             rub: RubState::default(),
         }
     }

@@ -5,7 +5,8 @@
 //! has a positive definite symmetric part (M, C, K) and a skew part (the gyroscopic G) that is
 //! small against `c0 M`, and Gaussian elimination without pivoting is stable for such matrices
 //! (Golub, Van Loan, "Matrix Computations", 4th ed., section 4.4). A pivot that is not positive
-//! relative to the diagonal still makes the factorisation fail rather than return garbage.
+//! relative to the diagonal still makes the factorisation fail rather than return garbage, and
+//! the error ([`PivotError`]) names it.
 
 /// Reverse Cuthill-McKee ordering of a symmetric pattern: `perm[new] = old`.
 pub fn reverse_cuthill_mckee(adj: &[Vec<usize>]) -> Vec<usize> {
@@ -14,10 +15,9 @@ pub fn reverse_cuthill_mckee(adj: &[Vec<usize>]) -> Vec<usize> {
     let mut order = Vec::with_capacity(n);
     while order.len() < n {
         // Start each component at a node of least degree.
-        let start = (0..n)
-            .filter(|&i| !seen[i])
-            .min_by_key(|&i| adj[i].len())
-            .unwrap();
+        let Some(start) = (0..n).filter(|&i| !seen[i]).min_by_key(|&i| adj[i].len()) else {
+            break;
+        };
         seen[start] = true;
         let mut head = order.len();
         order.push(start);
@@ -98,12 +98,21 @@ impl Csr {
     }
 }
 
+/// A pivot of the elimination that is not finite or not positive relative to its diagonal
+/// entry: its index (in the order the matrix was given), its value and the diagonal entry.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PivotError {
+    pub index: usize,
+    pub value: f64,
+    pub diagonal: f64,
+}
+
 /// LU factors of a banded matrix with half-bandwidth `b`, stored by columns of the unit lower
 /// and the upper factor.
 #[derive(Debug, Clone)]
 pub struct BandLu {
-    pub n: usize,
-    pub b: usize,
+    n: usize,
+    b: usize,
     /// Row-major band workspace (row i holds columns i - b ..= i + b).
     work: Vec<f64>,
     diag: Vec<f64>,
@@ -115,9 +124,9 @@ pub struct BandLu {
 }
 
 impl BandLu {
-    /// Factor the matrix with entries `a(i, j)` (zero outside the band). `None` if a pivot is
-    /// not positive enough to trust elimination without pivoting.
-    pub fn factor(n: usize, b: usize, a: impl Fn(usize, usize) -> f64) -> Option<Self> {
+    /// Factor the matrix with entries `a(i, j)` (zero outside the band). An error names the
+    /// first pivot that is not positive enough to trust elimination without pivoting.
+    pub fn factor(n: usize, b: usize, a: impl Fn(usize, usize) -> f64) -> Result<Self, PivotError> {
         // Column k of L holds rows k + 1 ..= min(n - 1, k + b); column k of U rows
         // max(0, k - b) .. k. Column storage makes both substitutions axpy updates, which
         // vectorise (a row-wise dot product is a reduction the compiler may not reorder).
@@ -143,11 +152,23 @@ impl BandLu {
             upper_start,
             inv_diag: vec![0.0; n],
         };
-        lu.refactor(a).then_some(lu)
+        lu.refactor(a)?;
+        Ok(lu)
     }
 
-    /// Factor a new matrix of the same size and band in place, without allocating.
-    pub fn refactor(&mut self, a: impl Fn(usize, usize) -> f64) -> bool {
+    /// The order n of the matrix.
+    pub fn order(&self) -> usize {
+        self.n
+    }
+
+    /// The half-bandwidth b.
+    pub fn bandwidth(&self) -> usize {
+        self.b
+    }
+
+    /// Factor a new matrix of the same size and band in place, without allocating. On an
+    /// error the factors are unusable until a refactorisation succeeds.
+    pub fn refactor(&mut self, a: impl Fn(usize, usize) -> f64) -> Result<(), PivotError> {
         let (n, b) = (self.n, self.b);
         let w = 2 * b + 1;
         let data = &mut self.work;
@@ -163,7 +184,11 @@ impl BandLu {
         for k in 0..n {
             let pivot = data[k * w + b];
             if !(pivot.is_finite() && pivot > 1e-12 * self.diag[k].abs()) {
-                return false;
+                return Err(PivotError {
+                    index: k,
+                    value: pivot,
+                    diagonal: self.diag[k],
+                });
             }
             for i in k + 1..(k + b + 1).min(n) {
                 let ik = i * w + k + b - i;
@@ -186,7 +211,7 @@ impl BandLu {
             }
             self.inv_diag[k] = 1.0 / data[k * w + b];
         }
-        true
+        Ok(())
     }
 
     /// Solve `A x = r` in place.
@@ -241,6 +266,26 @@ mod tests {
         for (x, t) in r.iter().zip(&x_true) {
             assert!((x - t).abs() < 1e-13);
         }
+    }
+
+    #[test]
+    fn band_lu_names_the_failing_pivot() {
+        // Rows 0 and 1 are equal in their band: the second pivot vanishes.
+        let a = |i: usize, j: usize| match (i, j) {
+            (0 | 1, 0 | 1) => 2.0,
+            (2, 2) => 1.0,
+            (1, 2) | (2, 1) => 0.5,
+            _ => 0.0,
+        };
+        let e = BandLu::factor(3, 1, a).unwrap_err();
+        assert_eq!(e.index, 1);
+        assert_eq!(e.value, 0.0);
+        assert_eq!(e.diagonal, 2.0);
+        let mut lu = BandLu::factor(3, 1, |i, j| if i == j { 1.0 } else { 0.0 }).unwrap();
+        let e = lu
+            .refactor(|i, j| if i == j && i != 2 { 1.0 } else { 0.0 })
+            .unwrap_err();
+        assert_eq!((e.index, e.value), (2, 0.0));
     }
 
     #[test]

@@ -1,0 +1,430 @@
+//! The condensed Newton iteration for the nonlinear elements of a step.
+//!
+//! With the elements' forces `g_e` acting through their load columns `B_e`, the step's
+//! displacements are `u1 = u_lin + (1 + alpha) sum_e S^-1 B_e g_e` ([`super::step`]).
+//! Restricted to the union c of the elements' free DOFs, with `z = u1[c]`,
+//! `P_e = (1 + alpha) (S^-1 B_e)[c, :]` and each element's coordinates gathered from z
+//! (`G_e z`, zero for a constrained one), this is the small nonlinear system
+//!
+//! `r(z) = z - z_lin - sum_e P_e g_e(G_e z, G_e (vt + c1 (z - ut)), G_e c0 (z - ut)) = 0`,
+//!
+//! solved by Newton's method with the Jacobian `I + sum_e P_e (K_e + c1 C_e + c0 M_e) G_e`
+//! from the elements' exact tangents, and a backtracking line search (halving the step while
+//! |r| does not decrease, down to 1e-3) since the laws are only piecewise smooth (contact
+//! onset). The iteration starts from the linear prediction plus the last step's forces; when
+//! no element acts there and none acted at the start of the step, from the linear prediction.
+//! It stops when `|r| <= 1e-12 + 1e-10 |z|`.
+//!
+//! The union and every gathered matrix live in buffers sized when the integrator is built:
+//! an iteration allocates nothing.
+
+use std::ops::Range;
+
+use faer::Mat;
+
+use super::dense::{gemm, gemv, lu_in_place, lu_solve, norm};
+use super::element::{ElementContext, ElementResponse, LocalMotion, NonlinearElement};
+
+/// Newton iterations allowed per step before the step is refused.
+pub const NEWTON_MAX_ITER: usize = 40;
+
+/// Why the iteration gave no forces.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum NewtonError {
+    /// It did not converge: the iterations done and the residual norm (m) reached.
+    Diverged { iterations: usize, residual: f64 },
+    /// Element `element` (its index in the set) has DOFs or load columns outside the system,
+    /// or not one load column per coordinate.
+    BadElement { element: usize },
+}
+
+/// The union of the elements' free DOFs and where each element's coordinates sit in it.
+#[derive(Debug, Clone, Default)]
+struct Union {
+    /// Free DOF of each condensed unknown, in order of first appearance.
+    dofs: Vec<usize>,
+    /// Position in `dofs` of each element's local coordinates, concatenated.
+    local: Vec<Option<usize>>,
+    /// Start of each element's coordinates in `local` (one entry more than elements).
+    starts: Vec<usize>,
+    /// Start of each element's n x n tangent blocks (one entry more than elements).
+    blocks: Vec<usize>,
+    /// First load column of each element.
+    columns: Vec<usize>,
+}
+
+impl Union {
+    /// The union for these elements in a system of n DOFs and `cols` load columns.
+    fn build<'e>(
+        &mut self,
+        elements: impl Iterator<Item = &'e dyn NonlinearElement>,
+        n: usize,
+        cols: usize,
+    ) -> Result<(), NewtonError> {
+        self.dofs.clear();
+        self.local.clear();
+        self.starts.clear();
+        self.blocks.clear();
+        self.columns.clear();
+        self.starts.push(0);
+        self.blocks.push(0);
+        for (e, el) in elements.enumerate() {
+            let dofs = el.dofs();
+            let c = el.load_columns();
+            if c.len() != dofs.len() || c.end > cols || dofs.iter().flatten().any(|&i| i >= n) {
+                return Err(NewtonError::BadElement { element: e });
+            }
+            for d in dofs {
+                let at = d.map(|i| match self.dofs.iter().position(|&x| x == i) {
+                    Some(p) => p,
+                    None => {
+                        self.dofs.push(i);
+                        self.dofs.len() - 1
+                    }
+                });
+                self.local.push(at);
+            }
+            self.starts.push(self.local.len());
+            let last = self.blocks[self.blocks.len() - 1];
+            self.blocks.push(last + dofs.len() * dofs.len());
+            self.columns.push(c.start);
+        }
+        Ok(())
+    }
+
+    fn elements(&self) -> usize {
+        self.columns.len()
+    }
+
+    fn coords(&self, e: usize) -> Range<usize> {
+        self.starts[e]..self.starts[e + 1]
+    }
+
+    fn block(&self, e: usize) -> Range<usize> {
+        self.blocks[e]..self.blocks[e + 1]
+    }
+}
+
+/// Evaluation buffers: the elements' local motion, forces and tangents.
+#[derive(Debug, Clone, Default)]
+struct Responses {
+    q: Vec<f64>,
+    qd: Vec<f64>,
+    qdd: Vec<f64>,
+    force: Vec<f64>,
+    stiffness: Vec<f64>,
+    damping: Vec<f64>,
+    mass: Vec<f64>,
+}
+
+/// What the iteration needs from the linear part of the step.
+pub(super) struct Linear<'a> {
+    /// `S^-1 B` (n x load columns).
+    pub pb: &'a Mat<f64>,
+    /// `1 + alpha`, `c0`, `c1`.
+    pub a1: f64,
+    pub c0: f64,
+    pub c1: f64,
+    /// `u_lin`, `ut`, `vt` (n each).
+    pub u_lin: &'a [f64],
+    pub ut: &'a [f64],
+    pub vt: &'a [f64],
+    /// The load amplitudes at the start of the step.
+    pub p0: &'a [f64],
+    /// Whether an element acted at the start of the step.
+    pub acted: bool,
+}
+
+/// The condensed Newton iteration and its buffers.
+#[derive(Debug, Clone, Default)]
+pub(super) struct Condensed {
+    union: Union,
+    ev: Responses,
+    // Condensed vectors (m each).
+    z_lin: Vec<f64>,
+    ut: Vec<f64>,
+    vt: Vec<f64>,
+    z: Vec<f64>,
+    zn: Vec<f64>,
+    dz: Vec<f64>,
+    r: Vec<f64>,
+    rn: Vec<f64>,
+    y: Vec<f64>,
+    qd: Vec<f64>,
+    qdd: Vec<f64>,
+    /// `P_e` side by side: m x (total coordinates), column-major.
+    p: Vec<f64>,
+    /// One element's `K + c1 C + c0 M` (n_e x n_e), and it gathered to the union (n_e x m).
+    tangent: Vec<f64>,
+    tg: Vec<f64>,
+    /// `P_e T_e G_e` and the Jacobian (m x m), and the LU row swaps (m).
+    prod: Vec<f64>,
+    jac: Vec<f64>,
+    swaps: Vec<usize>,
+}
+
+impl Condensed {
+    /// Buffers for these elements in a system of n DOFs and `cols` load columns.
+    pub fn new(
+        elements: &[&dyn NonlinearElement],
+        n: usize,
+        cols: usize,
+    ) -> Result<Self, NewtonError> {
+        let mut c = Self::default();
+        c.prepare(elements.iter().copied(), n, cols)?;
+        Ok(c)
+    }
+
+    /// Lay the buffers out for these elements; allocates only if they need more room than
+    /// any set before.
+    fn prepare<'e>(
+        &mut self,
+        elements: impl Iterator<Item = &'e dyn NonlinearElement>,
+        n: usize,
+        cols: usize,
+    ) -> Result<(), NewtonError> {
+        self.union.build(elements, n, cols)?;
+        let m = self.union.dofs.len();
+        let local = self.union.local.len();
+        let blocks = self.union.blocks[self.union.blocks.len() - 1];
+        let widest = (0..self.union.elements())
+            .map(|e| self.union.coords(e).len())
+            .max()
+            .unwrap_or(0);
+        for v in [
+            &mut self.z_lin,
+            &mut self.ut,
+            &mut self.vt,
+            &mut self.z,
+            &mut self.zn,
+            &mut self.dz,
+            &mut self.r,
+            &mut self.rn,
+            &mut self.y,
+            &mut self.qd,
+            &mut self.qdd,
+        ] {
+            v.resize(m, 0.0);
+        }
+        let ev = &mut self.ev;
+        for v in [&mut ev.q, &mut ev.qd, &mut ev.qdd, &mut ev.force] {
+            v.resize(local, 0.0);
+        }
+        for v in [&mut ev.stiffness, &mut ev.damping, &mut ev.mass] {
+            v.resize(blocks, 0.0);
+        }
+        self.p.resize(m * local, 0.0);
+        self.tangent.resize(widest * widest, 0.0);
+        self.tg.resize(widest * m, 0.0);
+        self.prod.resize(m * m, 0.0);
+        self.jac.resize(m * m, 0.0);
+        self.swaps.resize(m, 0);
+        Ok(())
+    }
+
+    /// Element e's forces at the last evaluation (the converged ones after [`Self::solve`]).
+    pub fn forces(&self, e: usize) -> &[f64] {
+        &self.ev.force[self.union.coords(e)]
+    }
+
+    /// First load column of element e.
+    pub fn first_column(&self, e: usize) -> usize {
+        self.union.columns[e]
+    }
+
+    /// Solve for the elements' forces at the end of the step.
+    pub fn solve(
+        &mut self,
+        lin: &Linear<'_>,
+        ctx: &ElementContext,
+        elements: &mut [&mut dyn NonlinearElement],
+    ) -> Result<(), NewtonError> {
+        let (n, cols) = (lin.pb.nrows(), lin.pb.ncols());
+        self.prepare(elements.iter().map(|e| &**e), n, cols)?;
+        let m = self.union.dofs.len();
+        for (u, &i) in self.union.dofs.iter().enumerate() {
+            self.z_lin[u] = lin.u_lin[i];
+            self.ut[u] = lin.ut[i];
+            self.vt[u] = lin.vt[i];
+        }
+        for e in 0..self.union.elements() {
+            for (j, k) in self.union.coords(e).enumerate() {
+                let pb = lin.pb.col_as_slice(self.union.columns[e] + j);
+                let col = &mut self.p[k * m..(k + 1) * m];
+                for (pu, &i) in col.iter_mut().zip(&self.union.dofs) {
+                    *pu = pb[i] * lin.a1;
+                }
+            }
+        }
+        // Start from the linear prediction plus the last step's forces.
+        self.z.copy_from_slice(&self.z_lin);
+        for e in 0..self.union.elements() {
+            let c = self.union.coords(e);
+            let col0 = self.union.columns[e];
+            let prev = &lin.p0[col0..col0 + c.len()];
+            gemv(&mut self.y, &self.p[c.start * m..c.end * m], prev);
+            for (z, y) in self.z.iter_mut().zip(&self.y) {
+                *z += y;
+            }
+        }
+        let acts = self.evaluate(false, lin, ctx, elements);
+        self.residual(false);
+        if !acts && !lin.acted {
+            // No element acts: the linear step stands if it stays so.
+            self.z.copy_from_slice(&self.z_lin);
+            self.evaluate(false, lin, ctx, elements);
+            self.residual(false);
+        }
+        let mut it = 0;
+        while norm(&self.r) > 1e-12 + 1e-10 * norm(&self.z) {
+            it += 1;
+            let residual = norm(&self.r);
+            if it > NEWTON_MAX_ITER || !residual.is_finite() {
+                return Err(NewtonError::Diverged {
+                    iterations: it - 1,
+                    residual,
+                });
+            }
+            self.jacobian(lin);
+            for (d, r) in self.dz.iter_mut().zip(&self.r) {
+                *d = -r;
+            }
+            lu_in_place(&mut self.jac, m, &mut self.swaps);
+            if lu_solve(&self.jac, m, &self.swaps, &mut self.dz).is_err() {
+                return Err(NewtonError::Diverged {
+                    iterations: it,
+                    residual,
+                });
+            }
+            // Backtracking: the laws are only piecewise smooth.
+            let mut lambda = 1.0;
+            loop {
+                for ((zn, z), dz) in self.zn.iter_mut().zip(&self.z).zip(&self.dz) {
+                    *zn = z + dz * lambda;
+                }
+                self.evaluate(true, lin, ctx, elements);
+                self.residual(true);
+                if norm(&self.rn) < norm(&self.r) || lambda < 1e-3 {
+                    std::mem::swap(&mut self.z, &mut self.zn);
+                    std::mem::swap(&mut self.r, &mut self.rn);
+                    break;
+                }
+                lambda *= 0.5;
+            }
+        }
+        Ok(())
+    }
+
+    /// Evaluate every element at z (or at the trial point zn); `true` if one acts.
+    fn evaluate(
+        &mut self,
+        trial: bool,
+        lin: &Linear<'_>,
+        ctx: &ElementContext,
+        elements: &mut [&mut dyn NonlinearElement],
+    ) -> bool {
+        let z = if trial { &self.zn } else { &self.z };
+        for (((qd, qdd), (z, ut)), vt) in self
+            .qd
+            .iter_mut()
+            .zip(&mut self.qdd)
+            .zip(z.iter().zip(&self.ut))
+            .zip(&self.vt)
+        {
+            let w = z - ut;
+            *qd = vt + w * lin.c1;
+            *qdd = w * lin.c0;
+        }
+        let ev = &mut self.ev;
+        let mut acts = false;
+        for (e, el) in elements.iter_mut().enumerate() {
+            let c = self.union.coords(e);
+            for k in c.clone() {
+                let at = self.union.local[k];
+                ev.q[k] = at.map_or(0.0, |u| z[u]);
+                ev.qd[k] = at.map_or(0.0, |u| self.qd[u]);
+                ev.qdd[k] = at.map_or(0.0, |u| self.qdd[u]);
+                ev.force[k] = 0.0;
+            }
+            let b = self.union.block(e);
+            for v in [&mut ev.stiffness, &mut ev.damping, &mut ev.mass] {
+                v[b.clone()].fill(0.0);
+            }
+            let x = LocalMotion {
+                q: &ev.q[c.clone()],
+                qd: &ev.qd[c.clone()],
+                qdd: &ev.qdd[c.clone()],
+            };
+            let mut out = ElementResponse {
+                force: &mut ev.force[c],
+                stiffness: &mut ev.stiffness[b.clone()],
+                damping: &mut ev.damping[b.clone()],
+                mass: &mut ev.mass[b],
+            };
+            acts |= el.evaluate(&x, ctx, &mut out);
+        }
+        acts
+    }
+
+    /// `r = z - z_lin - sum_e P_e g_e` at z (or rn at zn) from the last evaluation.
+    fn residual(&mut self, trial: bool) {
+        let m = self.union.dofs.len();
+        let (z, r) = if trial {
+            (&self.zn, &mut self.rn)
+        } else {
+            (&self.z, &mut self.r)
+        };
+        for ((r, z), zl) in r.iter_mut().zip(z).zip(&self.z_lin) {
+            *r = z - zl;
+        }
+        for e in 0..self.union.elements() {
+            let c = self.union.coords(e);
+            gemv(
+                &mut self.y,
+                &self.p[c.start * m..c.end * m],
+                &self.ev.force[c],
+            );
+            for (r, y) in r.iter_mut().zip(&self.y) {
+                *r -= y;
+            }
+        }
+    }
+
+    /// `I + sum_e P_e (K_e + c1 C_e + c0 M_e) G_e` from the last evaluation.
+    fn jacobian(&mut self, lin: &Linear<'_>) {
+        let m = self.union.dofs.len();
+        for j in 0..m {
+            for i in 0..m {
+                self.jac[j * m + i] = if i == j { 1.0 } else { 0.0 };
+            }
+        }
+        for e in 0..self.union.elements() {
+            let c = self.union.coords(e);
+            let ne = c.len();
+            let b = self.union.block(e);
+            let ev = &self.ev;
+            let t = &mut self.tangent[..ne * ne];
+            for (((t, k), cc), mm) in t
+                .iter_mut()
+                .zip(&ev.stiffness[b.clone()])
+                .zip(&ev.damping[b.clone()])
+                .zip(&ev.mass[b])
+            {
+                *t = k + cc * lin.c1 + mm * lin.c0;
+            }
+            let tg = &mut self.tg[..ne * m];
+            tg.fill(0.0);
+            for (j, k) in c.clone().enumerate() {
+                if let Some(u) = self.union.local[k] {
+                    for i in 0..ne {
+                        tg[u * ne + i] += t[j * ne + i];
+                    }
+                }
+            }
+            gemm(&mut self.prod, &self.p[c.start * m..c.end * m], m, ne, tg);
+            for (j, p) in self.jac.iter_mut().zip(&self.prod) {
+                *j += p;
+            }
+        }
+    }
+}
