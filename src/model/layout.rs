@@ -21,6 +21,19 @@ pub enum Dof {
     Rz = 4,
 }
 
+impl Dof {
+    /// The DOF's name in outputs and messages: `ux`, `uy`, `rx`, `ry`, `rz`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Dof::Ux => "ux",
+            Dof::Uy => "uy",
+            Dof::Rx => "rx",
+            Dof::Ry => "ry",
+            Dof::Rz => "rz",
+        }
+    }
+}
+
 /// Numbering of one structure's nodes.
 #[derive(Debug, Clone, PartialEq)]
 pub struct StructureLayout {
@@ -91,6 +104,18 @@ impl Layout {
     pub fn free_dof(&self, s: Structure, node: usize, dof: Dof) -> Option<usize> {
         self.full_dof(s, node, dof)
             .and_then(|i| self.free_of_full[i])
+    }
+
+    /// The structure, 0-based node and DOF of a free DOF index, if it is one.
+    pub fn describe_free(&self, i: usize) -> Option<(Structure, usize, Dof)> {
+        let full = *self.full_of_free.get(i)?;
+        self.structures.iter().find_map(|l| {
+            let r = full.checked_sub(l.first_dof)?;
+            (r < l.nodes() * l.dofs_per_node).then(|| {
+                let dof = [Dof::Ux, Dof::Uy, Dof::Rx, Dof::Ry, Dof::Rz][r % l.dofs_per_node];
+                (l.structure, r / l.dofs_per_node, dof)
+            })
+        })
     }
 
     /// The structure, 0-based node and DOF of a full DOF index.

@@ -6,7 +6,7 @@ use std::fmt;
 use super::config::MAX_SUBSTEPS;
 use super::limits::MIN_STEP;
 use crate::contact::{PENETRATION_LIMIT_FACTOR, PENETRATION_LIMIT_FLOOR};
-use crate::model::ModelError;
+use crate::model::{Dof, ModelError, Structure};
 
 #[derive(Debug, Clone, PartialEq)]
 pub enum SimError {
@@ -45,9 +45,20 @@ pub enum SimError {
     StepTooShort {
         h_comm: f64,
     },
-    /// The effective matrix could not be factorised.
+    /// The effective matrix could not be factorised (`S^-1 B` not finite).
     Singular {
         h: f64,
+    },
+    /// The effective matrix's elimination met a pivot that is zero, negative or not finite:
+    /// its index in the bandwidth-reducing order, the DOF it eliminates (0-based node), its
+    /// value.
+    SingularPivot {
+        h: f64,
+        pivot: usize,
+        structure: Structure,
+        node: usize,
+        dof: Dof,
+        value: f64,
     },
     BadState(String),
 }
@@ -117,6 +128,30 @@ impl fmt::Display for SimError {
                     "the effective matrix for the internal step {h:e} s cannot be factorised \
                      (singular or not finite): check the bearing stiffness and damping, \
                      `damping.alpha`, `damping.beta` and `solver.step`"
+                )
+            }
+            SimError::SingularPivot {
+                h,
+                pivot,
+                structure,
+                node,
+                dof,
+                value,
+            } => {
+                let part = match structure {
+                    Structure::Lp => "LP",
+                    Structure::Hp => "HP",
+                    Structure::Casing => "casing",
+                };
+                write!(
+                    f,
+                    "the effective matrix for the internal step {h:e} s cannot be factorised: \
+                     pivot {pivot} ({part} node {}, {}) is {value:.3e}, not positive: the mass, \
+                     stiffness and damping at that node give no usable system; check the \
+                     bearing stiffness and damping there, `damping.alpha`, `damping.beta` and \
+                     `solver.step`",
+                    node + 1,
+                    dof.name()
                 )
             }
             SimError::BadState(s) => write!(f, "invalid simulation state: {s}"),
