@@ -329,22 +329,27 @@ fn communication_steps_beyond_what_the_integrator_takes_are_errors() {
 
 #[test]
 fn a_restored_state_with_absurd_numbers_is_refused() {
-    use dual_rotor_casing::fmi2::state;
+    use dual_rotor_casing::fmi2::state::{self, Run};
     let f = table2("crafted", &[], true);
     assert_eq!(f.step(0.0, 1e-3), Fmi2Status::Ok);
     let s = f.save();
     let bytes: Vec<u8> = f.serialize(s).iter().map(|b| *b as u8).collect();
     let good = state::decode(&bytes).unwrap();
     // A displacement of 1e300 m, then a velocity of 1e200 m/s, in well-framed bytes. The
-    // numbers are those of Simulation::state_to_vec: t, two angles, two speeds, u, v, a (n
+    // numbers are those of Simulation::snapshot: t, two angles, two speeds, u, v, a (n
     // each), 13 loads, 5 speed inputs, 3 x 4 unbalance inputs, 8 rub settings.
-    let n = (good.sim.as_ref().unwrap().len() - 43) / 3;
+    let Run::Simulation(snapshot) = &good.run else {
+        panic!("a state after initialisation holds the simulation")
+    };
+    let n = (snapshot.len() - 43) / 3;
     for (index, value, needle) in [
         (5, 1e300, "beyond 1 m"),
         (5 + n + 3, 1e200, "implausibly large"),
     ] {
         let mut crafted = good.clone();
-        crafted.sim.as_mut().unwrap()[index] = value;
+        if let Run::Simulation(x) = &mut crafted.run {
+            x[index] = value;
+        }
         let b: Vec<std::ffi::c_char> = state::encode(&crafted).iter().map(|x| *x as _).collect();
         let (st, p) = f.deserialize(&b);
         assert_eq!(st, Fmi2Status::Ok, "the framing is valid");

@@ -130,7 +130,7 @@ fn serialized_state_seeds() {
         .find(|(n, _)| n == "ok-in-contact.bin")
         .unwrap();
     let saved = state::decode(bytes).expect(REGENERATE);
-    assert!(saved.time > 0.0 && saved.sim.is_some());
+    assert!(saved.time > 0.0 && matches!(saved.run, state::Run::Simulation(_)));
 }
 
 #[test]

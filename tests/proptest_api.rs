@@ -23,7 +23,7 @@ use std::sync::Mutex;
 use common::fmi::{Args, Entry, Fmu, W3000, vr};
 use dual_rotor_casing::fmi2::ffi::*;
 use dual_rotor_casing::fmi2::fsm::Fsm;
-use dual_rotor_casing::fmi2::state;
+use dual_rotor_casing::fmi2::state::{self, Run};
 use dual_rotor_casing::fmi2::*;
 use dual_rotor_casing::sim::MIN_STEP;
 use dual_rotor_casing::vars::Value;
@@ -966,23 +966,30 @@ impl Runner {
                     Craft::Time(t) => s.time = *t,
                     Craft::Stop(t) => s.stop_time = Some(*t),
                     Craft::Value(i, x) => {
-                        let i = i % s.values.len();
-                        s.values[i] = Value::Real(*x);
+                        let i = i % s.fixed.values.len();
+                        s.fixed.values[i] = Value::Real(*x);
                     }
                     Craft::SimNumber(i, x) => {
-                        if let Some(v) = s.sim.as_mut() {
+                        if let Run::Simulation(v) = &mut s.run {
                             let i = i % v.len();
                             v[i] = *x;
                         }
                     }
                     Craft::SimTruncate(n) => {
-                        if let Some(v) = s.sim.as_mut() {
+                        if let Run::Simulation(v) = &mut s.run {
                             v.truncate(n % v.len());
                         }
                     }
-                    Craft::NoSim => s.sim = None,
+                    Craft::NoSim => {
+                        if let Run::Simulation(_) = s.run {
+                            s.run = Run::Pending {
+                                owned: Default::default(),
+                                rates: Vec::new(),
+                            };
+                        }
+                    }
                     Craft::DropValue => {
-                        s.values.pop();
+                        s.fixed.values.pop();
                     }
                 }
                 bytes = state::encode(&s);

@@ -304,6 +304,12 @@ impl From<StateError> for Failure {
     }
 }
 
+impl From<SimError> for Failure {
+    fn from(e: SimError) -> Self {
+        Failure::Sim(e)
+    }
+}
+
 impl From<BuildError> for Failure {
     fn from(e: BuildError) -> Self {
         match e {

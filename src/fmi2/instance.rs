@@ -1,6 +1,11 @@
 //! A safe FMU instance and its lifecycle: the state machine's state, the parameter store, the
 //! simulation, the logger. The `extern "C"` layer converts pointers and calls these methods;
 //! what a value means and when it may be set is [`crate::vars::params`]'s business.
+//!
+//! One owner for every value ([`Stage`]): before `fmi2ExitInitializationMode` the parameter
+//! store owns all of them and a simulation is only a cache built from it; from then on the
+//! simulation owns time, the inputs and their rates, and the tunable rub settings, and the
+//! store keeps the fixed parameters.
 
 use super::errors::{CallError, Failure, Now, Refused};
 use super::ffi::Fmi2Status;
@@ -8,24 +13,31 @@ use super::fsm::{Api, Fsm, Outcome};
 use super::logger::Logger;
 use crate::sim::{self, SimError, Simulation};
 use crate::vars::access;
-use crate::vars::config::Resources;
+use crate::vars::config::{Fallback, Resources};
 use crate::vars::params::{self, Params, Phase};
-use crate::vars::table::{DISCS, Fixed, Input, Tunable, Var};
+use crate::vars::table::{Input, Var};
 use crate::vars::{Value, spec_of};
+
+/// Who owns time, inputs and rub settings.
+pub(super) enum Stage {
+    /// Instantiated or in initialization mode: the parameter store owns every value; `cache`
+    /// is a simulation built from it to answer output gets, dropped when a value changes.
+    Setup { cache: Option<Simulation> },
+    /// From `fmi2ExitInitializationMode` on: the simulation owns time, inputs and rub
+    /// settings.
+    Started(Simulation),
+}
 
 pub struct Instance {
     pub logger: Logger,
     /// Changed only by [`Self::transition`].
     fsm: Fsm,
-    /// The values of the parameters and inputs; the simulation is built from them.
+    /// The parameters and inputs; before the start, every value.
     pub(super) params: Params,
     resources: Resources,
     pub(super) start_time: f64,
     pub(super) stop_time: Option<f64>,
-    pub(super) time: f64,
-    pub(super) sim: Option<Simulation>,
-    /// The simulation must be rebuilt from the parameters before it is used.
-    pub(super) dirty: bool,
+    pub(super) stage: Stage,
 }
 
 impl Instance {
@@ -37,9 +49,7 @@ impl Instance {
             resources,
             start_time: 0.0,
             stop_time: None,
-            time: 0.0,
-            sim: None,
-            dirty: true,
+            stage: Stage::Setup { cache: None },
         }
     }
 
@@ -54,10 +64,12 @@ impl Instance {
         self.fsm = super::fsm::next(self.fsm, api, outcome);
     }
 
-    /// The time of the last completed communication step (or internal step, after a refused
-    /// one).
+    /// The time of the last completed step: the simulation's time once it runs.
     pub fn last_successful_time(&self) -> f64 {
-        self.time
+        match &self.stage {
+            Stage::Setup { .. } => self.start_time,
+            Stage::Started(sim) => sim.time(),
+        }
     }
 
     /// Back to the values right after instantiation.
@@ -65,43 +77,43 @@ impl Instance {
         self.params = Params::new();
         self.start_time = 0.0;
         self.stop_time = None;
-        self.time = 0.0;
-        self.sim = None;
-        self.dirty = true;
+        self.stage = Stage::Setup { cache: None };
     }
 
-    fn phase(&self) -> Phase {
-        match self.fsm {
-            Fsm::Instantiated | Fsm::InitializationMode => Phase::Configuring,
-            Fsm::StepComplete
-            | Fsm::StepFailed
-            | Fsm::StepCanceled
-            | Fsm::Terminated
-            | Fsm::Error
-            | Fsm::Fatal => Phase::Stepping,
-        }
-    }
-
-    /// Set one variable: in the store, and while stepping in the running simulation too.
+    /// Set one variable: in the store before the start, in the simulation after it.
     pub fn set(&mut self, vr: u32, v: Value) -> Result<(), Failure> {
         let s = params::spec(vr)?;
-        self.params.set(s, v.clone(), self.phase())?;
-        match (self.fsm, self.sim.as_mut()) {
-            (Fsm::StepComplete, Some(sim)) => access::apply(sim, self.time, s.var, &v),
-            _ => self.dirty = true,
+        match &mut self.stage {
+            Stage::Setup { cache } => {
+                self.params.set(s, v, Phase::Configuring)?;
+                *cache = None;
+            }
+            Stage::Started(sim) => {
+                params::validate(s, &v)?;
+                params::settable(s, Phase::Stepping)?;
+                match s.var {
+                    Var::Input(i) => access::set_input(sim, i, &v)?,
+                    Var::Tunable(t) => access::set_tunable(sim, t, &v)?,
+                    // Not settable while stepping: refused above.
+                    Var::Fixed(_) | Var::Output(_) => {}
+                }
+            }
         }
         Ok(())
     }
 
     /// fmi2SetRealInputDerivatives for one input (order 1 only).
-    pub fn set_input_derivative(&mut self, vr: u32, order: i32, value: f64) -> Result<(), Failure> {
+    pub fn set_input_derivative(&mut self, vr: u32, order: i32, rate: f64) -> Result<(), Failure> {
         let s = params::spec(vr)?;
-        self.params.set_rate(s, order, value)?;
-        match (self.fsm, self.sim.as_mut(), s.var) {
-            (Fsm::StepComplete, Some(sim), Var::Input(input)) => {
-                access::apply_rate(sim, self.time, input, value)
+        match &mut self.stage {
+            Stage::Setup { cache } => {
+                self.params.set_rate(s, order, rate)?;
+                *cache = None;
             }
-            _ => self.dirty = true,
+            Stage::Started(sim) => {
+                let input = params::check_rate(s, order, rate)?;
+                access::set_rate(sim, input, rate)?;
+            }
         }
         Ok(())
     }
@@ -109,31 +121,36 @@ impl Instance {
     /// Get one variable.
     pub fn get(&mut self, vr: u32) -> Result<Value, Failure> {
         let s = params::spec(vr)?;
-        match s.var {
-            Var::Input(_) | Var::Tunable(_) | Var::Fixed(_) => Ok(self.params.value(s.var).clone()),
-            Var::Output(o) => Ok(access::output(self.simulation()?, o)),
-        }
+        Ok(match (s.var, &self.stage) {
+            (Var::Input(i), Stage::Started(sim)) => access::input(sim, i),
+            (Var::Tunable(t), Stage::Started(sim)) => access::tunable(sim, t),
+            (Var::Input(_) | Var::Tunable(_), Stage::Setup { .. }) | (Var::Fixed(_), _) => {
+                self.params.value(s.var).clone()
+            }
+            (Var::Output(o), _) => access::output(self.simulation()?, o),
+        })
     }
 
-    /// The simulation, built from the parameters if anything changed.
+    /// The simulation: the running one, or before the start a cache built from the store.
     pub fn simulation(&mut self) -> Result<&mut Simulation, Failure> {
-        if self.dirty || self.sim.is_none() {
+        if let Stage::Setup { cache: None } = self.stage {
             let sim = self.build()?;
-            self.sim = Some(sim);
-            self.dirty = false;
+            self.stage = Stage::Setup { cache: Some(sim) };
         }
-        match self.sim.as_mut() {
-            Some(sim) => Ok(sim),
-            None => Err(Failure::Sim(SimError::BadState("no simulation".into()))),
+        match &mut self.stage {
+            Stage::Setup { cache: Some(sim) } | Stage::Started(sim) => Ok(sim),
+            Stage::Setup { cache: None } => Err(Failure::Sim(SimError::BadState(
+                "no simulation was built".into(),
+            ))),
         }
     }
 
-    /// A new simulation from the parameters, at the start time.
+    /// A new simulation from the store, at the start time. Falling back to the bundled
+    /// geometry is logged as a warning.
     pub(super) fn build(&self) -> Result<Simulation, Failure> {
         let logger = &self.logger;
-        let mut warn = |f: crate::vars::config::Fallback| {
-            logger.log(Fmi2Status::Warning, "logStatusWarning", &f.to_string())
-        };
+        let mut warn =
+            |f: Fallback| logger.log(Fmi2Status::Warning, "logStatusWarning", &f.to_string());
         Ok(self
             .params
             .build(&self.resources, self.start_time, &mut warn)?)
@@ -150,21 +167,30 @@ impl Instance {
         }
         self.start_time = start;
         self.stop_time = stop;
-        self.time = start;
-        self.dirty = true;
+        self.stage = Stage::Setup { cache: None };
         Ok(())
     }
 
-    /// fmi2ExitInitializationMode: the simulation exists from now on.
+    /// fmi2ExitInitializationMode: the simulation owns time, inputs and rub settings from now.
     pub fn exit_initialization(&mut self) -> Result<(), Failure> {
-        self.simulation().map(|_| ())
+        let sim = match std::mem::replace(&mut self.stage, Stage::Setup { cache: None }) {
+            Stage::Setup { cache: Some(sim) } | Stage::Started(sim) => sim,
+            Stage::Setup { cache: None } => self.build()?,
+        };
+        self.stage = Stage::Started(sim);
+        Ok(())
     }
 
     pub fn do_step(&mut self, tc: f64, h: f64) -> Result<(), Failure> {
         if !(h.is_finite() && h > 0.0) {
             return Err(CallError::StepSize { h }.into());
         }
-        let from = self.time;
+        let Stage::Started(sim) = &mut self.stage else {
+            return Err(Failure::Sim(SimError::BadState(
+                "fmi2DoStep before the simulation started".into(),
+            )));
+        };
+        let from = sim.time();
         if !tc.is_finite() || (tc - from).abs() > 1e-9 * from.abs().max(1.0) {
             return Err(CallError::NotContiguous { tc, time: from }.into());
         }
@@ -177,13 +203,10 @@ impl Instance {
         if t1 == from {
             return Err(CallError::BelowResolution { h, t: from }.into());
         }
-        let sim = self.simulation()?;
-        sim.substeps(h).map_err(Failure::Sim)?;
         let was_in_contact = sim.rub_state().in_contact;
-        match sim.advance(from, h) {
+        match sim.advance(h) {
             Ok(()) => {
                 let now = sim.rub_state().in_contact;
-                self.time = t1;
                 if now != was_in_contact && self.logger.enabled(Fmi2Status::Ok, "logEvents") {
                     let what = if now {
                         "contact onset"
@@ -193,38 +216,41 @@ impl Instance {
                     self.logger.log(
                         Fmi2Status::Ok,
                         "logEvents",
-                        &format!("{what} by t = {} s", sim::time(t1)),
+                        &format!("{what} by t = {} s", sim::time(sim.time())),
                     );
                 }
                 Ok(())
             }
-            Err(error) => {
-                let at = sim.time();
-                self.time = at;
-                Err(Failure::Refused(Box::new(Refused {
-                    from,
-                    h,
-                    at,
-                    error,
-                    now: self.now(),
-                })))
+            // Refused before anything changed: the call is an error, not a discarded step.
+            Err(e @ (SimError::StepTooShort { .. } | SimError::TooManySubsteps { .. })) => {
+                Err(Failure::Sim(e))
             }
+            Err(error) => Err(Failure::Refused(Box::new(Refused {
+                from,
+                h,
+                at: sim.time(),
+                error,
+                now: now(sim),
+            }))),
         }
     }
+}
 
-    /// The values behind a refused step.
-    fn now(&self) -> Now {
-        let p = &self.params;
-        let (k, u) = (0..DISCS)
-            .map(|k| (k, p.real(Var::Input(Input::Unbalance(k)))))
-            .fold((0, f64::NEG_INFINITY), |m, x| if x.1 > m.1 { x } else { m });
-        let name = spec_of(Var::Input(Input::Unbalance(k))).map_or("", |s| s.name.as_str());
-        Now {
-            speeds: p.speeds(),
-            speed_rates: p.speed_rates(),
-            largest_unbalance: (name.to_string(), u),
-            step: p.real(Var::Fixed(Fixed::SolverStep)),
-            rub_stiffness: p.real(Var::Tunable(Tunable::RubStiffness)),
-        }
+/// The values behind a refused step.
+fn now(sim: &Simulation) -> Now {
+    let inputs = sim.inputs();
+    let (k, u) = inputs
+        .unbalance
+        .iter()
+        .copied()
+        .enumerate()
+        .fold((0, f64::NEG_INFINITY), |m, x| if x.1 > m.1 { x } else { m });
+    let name = spec_of(Var::Input(Input::Unbalance(k))).map_or("", |s| s.name.as_str());
+    Now {
+        speeds: inputs.speed,
+        speed_rates: inputs.speed_rate,
+        largest_unbalance: (name.to_string(), u),
+        step: sim.config().step,
+        rub_stiffness: sim.rub_settings().law.stiffness,
     }
 }

@@ -1,21 +1,31 @@
 //! FMU states: the serialized format (versioned, self-checking bytes) and the registry of the
 //! states an instance handed out.
 //!
+//! Each piece of state is stored once. Before the simulation exists (instantiated,
+//! initialization mode) the parameter store owns every value: the state holds the fixed
+//! parameters and the inputs' and tunable parameters' values with the inputs' rates. From
+//! initialization on the simulation owns time, inputs and rub settings: the state holds the
+//! fixed parameters and the simulation's snapshot, and nothing of what the snapshot holds.
+//!
 //! Layout (little endian): magic `DRCSTATE`, format version (u32), GUID (u32 length + UTF-8),
-//! the FSM state (u8), start time, stop time flag (u8) and value, time, last successful time
-//! (f64), input rates (u32 count + f64s), variable values (u32 count, then per value a tag byte
-//! and its payload), explicit flags (one byte each), the simulation state (u8 flag, u32 count +
-//! f64s), and a trailing FNV-1a 64-bit checksum of everything before it.
+//! the FSM state (u8), start time, stop time flag (u8) and value, time and last successful
+//! time (f64; both the time of the last completed step, written twice and checked equal), the
+//! fixed parameters (u32 count, then per value a tag byte and its payload; u32 count and one
+//! byte per explicit flag), then a tag byte: 0 and the pending inputs and tunable parameters
+//! (values and flags as before, u32 count + f64 rates), or 1 and the simulation's snapshot
+//! (u32 count + f64s); a trailing FNV-1a 64-bit checksum of everything before it.
 
 use std::collections::HashMap;
 use std::ffi::c_void;
 use std::fmt;
 
 use super::fsm::Fsm;
+use crate::vars::params::Values;
 use crate::vars::{GUID, MODEL_IDENTIFIER, Value};
 
 const MAGIC: &[u8; 8] = b"DRCSTATE";
-const VERSION: u32 = 1;
+/// 2: each piece of state once (version 1 held every value and the simulation's copy).
+const VERSION: u32 = 2;
 /// Upper bound on any count in the bytes, against absurd allocations from garbage.
 const MAX_COUNT: u32 = 1 << 20;
 
@@ -26,12 +36,23 @@ pub struct Saved {
     pub fsm: Fsm,
     pub start_time: f64,
     pub stop_time: Option<f64>,
+    /// The state's time and its last successful time: both the time of the last completed
+    /// step (the start time before the simulation exists).
     pub time: f64,
     pub last_successful_time: f64,
-    pub rates: Vec<f64>,
-    pub values: Vec<Value>,
-    pub explicit: Vec<bool>,
-    pub sim: Option<Vec<f64>>,
+    /// The fixed parameters, which the simulation is built from.
+    pub fixed: Values,
+    pub run: Run,
+}
+
+/// Who owned time, inputs and rub settings when the state was saved.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Run {
+    /// No simulation yet (instantiated, initialization mode): the inputs' and tunable
+    /// parameters' values, and the inputs' rates.
+    Pending { owned: Values, rates: Vec<f64> },
+    /// The simulation's snapshot: time, state, inputs and their rates, rub settings.
+    Simulation(Vec<f64>),
 }
 
 /// Why bytes or a pointer are not a usable FMU state.
@@ -76,6 +97,15 @@ pub enum StateError {
         time: f64,
         last: f64,
     },
+    /// Pending values in a state after initialization, or a snapshot before it.
+    RunMismatch {
+        fsm: Fsm,
+    },
+    /// Pending values whose time is not the start time.
+    PendingTime {
+        time: f64,
+        start: f64,
+    },
     /// A NULL `fmi2FMUstate`.
     Null,
     /// A pointer that is not a live state of this instance.
@@ -113,6 +143,19 @@ impl fmt::Display for StateError {
             StateError::StrayBytes { count } => write!(f, "{count} stray bytes after the state"),
             StateError::NotFinite { what } => write!(f, "the {what} is not finite"),
             StateError::SavedInError => write!(f, "it was saved in an error state"),
+            StateError::RunMismatch { fsm } => write!(
+                f,
+                "a state saved in {fsm:?} must hold {}",
+                if matches!(fsm, Fsm::Instantiated | Fsm::InitializationMode) {
+                    "the pending values, not a simulation"
+                } else {
+                    "a simulation, not pending values"
+                }
+            ),
+            StateError::PendingTime { time, start } => write!(
+                f,
+                "its time {time} s is not its start time {start} s, yet it holds no simulation"
+            ),
             StateError::TimesDiffer { time, last } => write!(
                 f,
                 "its last successful time {last} s differs from its time {time} s"
@@ -139,25 +182,13 @@ pub fn checksum(bytes: &[u8]) -> u64 {
     h
 }
 
-pub fn encode(s: &Saved) -> Vec<u8> {
-    let mut out = Vec::new();
-    out.extend_from_slice(MAGIC);
-    out.extend_from_slice(&VERSION.to_le_bytes());
-    let put_u32 = |out: &mut Vec<u8>, v: usize| out.extend_from_slice(&(v as u32).to_le_bytes());
-    put_u32(&mut out, s.guid.len());
-    out.extend_from_slice(s.guid.as_bytes());
-    out.push(s.fsm.code());
-    out.extend_from_slice(&s.start_time.to_le_bytes());
-    out.push(u8::from(s.stop_time.is_some()));
-    out.extend_from_slice(&s.stop_time.unwrap_or(0.0).to_le_bytes());
-    out.extend_from_slice(&s.time.to_le_bytes());
-    out.extend_from_slice(&s.last_successful_time.to_le_bytes());
-    put_u32(&mut out, s.rates.len());
-    for r in &s.rates {
-        out.extend_from_slice(&r.to_le_bytes());
-    }
-    put_u32(&mut out, s.values.len());
-    for v in &s.values {
+fn put_u32(out: &mut Vec<u8>, v: usize) {
+    out.extend_from_slice(&(v as u32).to_le_bytes());
+}
+
+fn put_values(out: &mut Vec<u8>, part: &Values) {
+    put_u32(out, part.values.len());
+    for v in &part.values {
         match v {
             Value::Real(x) => {
                 out.push(0);
@@ -173,22 +204,45 @@ pub fn encode(s: &Saved) -> Vec<u8> {
             }
             Value::Str(x) => {
                 out.push(3);
-                put_u32(&mut out, x.len());
+                put_u32(out, x.len());
                 out.extend_from_slice(x.as_bytes());
             }
         }
     }
-    put_u32(&mut out, s.explicit.len());
-    out.extend(s.explicit.iter().map(|b| u8::from(*b)));
-    match &s.sim {
-        Some(x) => {
-            out.push(1);
-            put_u32(&mut out, x.len());
-            for v in x {
-                out.extend_from_slice(&v.to_le_bytes());
-            }
+    put_u32(out, part.explicit.len());
+    out.extend(part.explicit.iter().map(|b| u8::from(*b)));
+}
+
+fn put_reals(out: &mut Vec<u8>, x: &[f64]) {
+    put_u32(out, x.len());
+    for v in x {
+        out.extend_from_slice(&v.to_le_bytes());
+    }
+}
+
+pub fn encode(s: &Saved) -> Vec<u8> {
+    let mut out = Vec::new();
+    out.extend_from_slice(MAGIC);
+    out.extend_from_slice(&VERSION.to_le_bytes());
+    put_u32(&mut out, s.guid.len());
+    out.extend_from_slice(s.guid.as_bytes());
+    out.push(s.fsm.code());
+    out.extend_from_slice(&s.start_time.to_le_bytes());
+    out.push(u8::from(s.stop_time.is_some()));
+    out.extend_from_slice(&s.stop_time.unwrap_or(0.0).to_le_bytes());
+    out.extend_from_slice(&s.time.to_le_bytes());
+    out.extend_from_slice(&s.last_successful_time.to_le_bytes());
+    put_values(&mut out, &s.fixed);
+    match &s.run {
+        Run::Pending { owned, rates } => {
+            out.push(0);
+            put_values(&mut out, owned);
+            put_reals(&mut out, rates);
         }
-        None => out.push(0),
+        Run::Simulation(x) => {
+            out.push(1);
+            put_reals(&mut out, x);
+        }
     }
     let sum = checksum(&out);
     out.extend_from_slice(&sum.to_le_bytes());
@@ -239,6 +293,26 @@ impl<'a> Reader<'a> {
         let n = self.count()?;
         String::from_utf8(self.take(n)?.to_vec()).map_err(|_| StateError::NotUtf8)
     }
+    fn values(&mut self) -> Result<Values, StateError> {
+        let n = self.count()?;
+        let mut values = Vec::with_capacity(n);
+        for _ in 0..n {
+            values.push(match self.u8()? {
+                0 => Value::Real(self.f64()?),
+                1 => Value::Integer(self.i32()?),
+                2 => Value::Boolean(self.u8()? != 0),
+                3 => Value::Str(self.string()?),
+                tag => return Err(StateError::ValueTag { tag }),
+            });
+        }
+        let n = self.count()?;
+        let explicit = self.take(n)?.iter().map(|b| *b != 0).collect();
+        Ok(Values { values, explicit })
+    }
+    fn reals(&mut self) -> Result<Vec<f64>, StateError> {
+        let n = self.count()?;
+        (0..n).map(|_| self.f64()).collect()
+    }
 }
 
 /// Check and decode serialized bytes: magic, version, GUID, checksum and exact length.
@@ -274,27 +348,14 @@ pub fn decode(bytes: &[u8]) -> Result<Saved, StateError> {
     let stop = r.f64()?;
     let time = r.f64()?;
     let last_successful_time = r.f64()?;
-    let n = r.count()?;
-    let rates = (0..n).map(|_| r.f64()).collect::<Result<Vec<_>, _>>()?;
-    let n = r.count()?;
-    let mut values = Vec::with_capacity(n);
-    for _ in 0..n {
-        values.push(match r.u8()? {
-            0 => Value::Real(r.f64()?),
-            1 => Value::Integer(r.i32()?),
-            2 => Value::Boolean(r.u8()? != 0),
-            3 => Value::Str(r.string()?),
-            tag => return Err(StateError::ValueTag { tag }),
-        });
-    }
-    let n = r.count()?;
-    let explicit = r.take(n)?.iter().map(|b| *b != 0).collect();
-    let sim = match r.u8()? {
-        0 => None,
-        1 => {
-            let n = r.count()?;
-            Some((0..n).map(|_| r.f64()).collect::<Result<Vec<_>, _>>()?)
+    let fixed = r.values()?;
+    let run = match r.u8()? {
+        0 => {
+            let owned = r.values()?;
+            let rates = r.reals()?;
+            Run::Pending { owned, rates }
         }
+        1 => Run::Simulation(r.reals()?),
         flag => return Err(StateError::SimulationFlag { flag }),
     };
     if r.at != body.len() {
@@ -312,15 +373,31 @@ pub fn decode(bytes: &[u8]) -> Result<Saved, StateError> {
             return Err(StateError::NotFinite { what });
         }
     }
-    if rates.iter().any(|v| !v.is_finite()) {
-        return Err(StateError::NotFinite { what: "input rate" });
-    }
     // Both are the time of the state's last completed step when it was saved.
     if last_successful_time != time {
         return Err(StateError::TimesDiffer {
             time,
             last: last_successful_time,
         });
+    }
+    let before_start = matches!(fsm, Fsm::Instantiated | Fsm::InitializationMode);
+    match &run {
+        Run::Pending { rates, .. } => {
+            if !before_start {
+                return Err(StateError::RunMismatch { fsm });
+            }
+            if rates.iter().any(|v| !v.is_finite()) {
+                return Err(StateError::NotFinite { what: "input rate" });
+            }
+            if time != start_time {
+                return Err(StateError::PendingTime {
+                    time,
+                    start: start_time,
+                });
+            }
+        }
+        Run::Simulation(_) if before_start => return Err(StateError::RunMismatch { fsm }),
+        Run::Simulation(_) => {}
     }
     Ok(Saved {
         guid,
@@ -329,10 +406,8 @@ pub fn decode(bytes: &[u8]) -> Result<Saved, StateError> {
         stop_time: has_stop.then_some(stop),
         time,
         last_successful_time,
-        rates,
-        values,
-        explicit,
-        sim,
+        fixed,
+        run,
     })
 }
 
@@ -403,22 +478,74 @@ mod tests {
             stop_time: Some(2.0),
             time: 0.5,
             last_successful_time: 0.5,
-            rates: vec![1.0, -2.0],
-            values: vec![
-                Value::Real(3.5),
-                Value::Integer(2),
-                Value::Boolean(true),
-                Value::Str("a#b".into()),
-            ],
-            explicit: vec![true, false, true, false],
-            sim: Some(vec![1.0, 2.0, 3.0]),
+            fixed: Values {
+                values: vec![
+                    Value::Real(3.5),
+                    Value::Integer(2),
+                    Value::Boolean(true),
+                    Value::Str("a#b".into()),
+                ],
+                explicit: vec![true, false, true, false],
+            },
+            run: Run::Simulation(vec![1.0, 2.0, 3.0]),
+        }
+    }
+
+    fn pending() -> Saved {
+        Saved {
+            fsm: Fsm::InitializationMode,
+            time: 0.0,
+            last_successful_time: 0.0,
+            run: Run::Pending {
+                owned: Values {
+                    values: vec![Value::Real(1.0), Value::Boolean(false)],
+                    explicit: vec![true, false],
+                },
+                rates: vec![1.0, -2.0],
+            },
+            ..sample()
         }
     }
 
     #[test]
     fn round_trip() {
-        let s = sample();
-        assert_eq!(decode(&encode(&s)).unwrap(), s);
+        for s in [sample(), pending()] {
+            assert_eq!(decode(&encode(&s)).unwrap(), s);
+        }
+    }
+
+    #[test]
+    fn the_run_fits_the_state_machine() {
+        let s = Saved {
+            fsm: Fsm::Instantiated,
+            time: 0.0,
+            last_successful_time: 0.0,
+            ..sample()
+        };
+        let e = decode(&encode(&s)).unwrap_err();
+        assert_eq!(
+            e,
+            StateError::RunMismatch {
+                fsm: Fsm::Instantiated
+            }
+        );
+        let s = Saved {
+            fsm: Fsm::StepFailed,
+            ..pending()
+        };
+        assert!(matches!(
+            decode(&encode(&s)),
+            Err(StateError::RunMismatch { .. })
+        ));
+        let s = Saved {
+            time: 0.5,
+            last_successful_time: 0.5,
+            ..pending()
+        };
+        assert!(matches!(
+            decode(&encode(&s)),
+            Err(StateError::PendingTime { .. })
+        ));
     }
 
     #[test]

@@ -1,16 +1,24 @@
-//! Get and set by variable: outputs read from the simulation, inputs and tunable parameters
-//! applied to a running one. Exhaustive matches, so that a new variable needs its accessor.
+//! Get and set by variable on a running simulation: outputs, and the inputs and tunable rub
+//! settings it owns, through its accessors and setters. Exhaustive matches, so that a new
+//! variable needs its accessor.
 
 use super::default_geometry;
-use super::table::{Axis, Comp, Input, Output, Part, Rotor, Tunable, Var};
+use super::table::{Axis, Comp, Input, Output, Part, Rotor, Tunable};
 use super::value::Value;
 use crate::model::{Dof, Structure};
-use crate::sim::Simulation;
+use crate::sim::{SimError, Simulation};
 
 fn structure(r: Rotor) -> Structure {
     match r {
         Rotor::Lp => Structure::Lp,
         Rotor::Hp => Structure::Hp,
+    }
+}
+
+fn spool(r: Rotor) -> usize {
+    match r {
+        Rotor::Lp => 0,
+        Rotor::Hp => 1,
     }
 }
 
@@ -41,7 +49,7 @@ pub fn output(sim: &Simulation, o: Output) -> Value {
             node(s, n, c)
         }
         Output::Disc(k, c) => sim
-            .model
+            .model()
             .discs
             .get(k)
             .map_or(0.0, |d| node(d.structure, d.node, c)),
@@ -55,7 +63,7 @@ pub fn output(sim: &Simulation, o: Output) -> Value {
             // The interface numbers the bearings of the default geometry; the model may
             // order them otherwise.
             let name = default_geometry().bearings.get(j).map(|b| &b.name);
-            sim.model
+            sim.model()
                 .bearings
                 .iter()
                 .position(|b| Some(&b.name) == name)
@@ -63,65 +71,63 @@ pub fn output(sim: &Simulation, o: Output) -> Value {
         }
         Output::RubTorque(r) => sim.rub_torque(structure(r)),
         Output::DriveTorque(r) => sim.drive_torque(structure(r)),
-        Output::Angle(r) => sim.state.phi[axis_of(r)],
+        Output::Angle(r) => sim.angle(structure(r)),
         Output::VibrationEnergy => sim.energy(),
     })
 }
 
-fn axis_of(r: Rotor) -> usize {
-    match r {
-        Rotor::Lp => 0,
-        Rotor::Hp => 1,
+/// An input's value now (ramps evaluated at the simulation's time).
+pub fn input(sim: &Simulation, i: Input) -> Value {
+    let now = sim.inputs();
+    Value::Real(match i {
+        Input::Speed(r) => now.speed[spool(r)],
+        Input::Unbalance(k) => now.unbalance.get(k).copied().unwrap_or(0.0),
+    })
+}
+
+/// A tunable rub setting's value now.
+pub fn tunable(sim: &Simulation, t: Tunable) -> Value {
+    let rub = sim.rub_settings();
+    let law = &rub.law;
+    Value::Real(match t {
+        Tunable::RubEnabled => return Value::Boolean(rub.enabled),
+        Tunable::RubStiffness => law.stiffness,
+        Tunable::RubFriction => law.friction,
+        Tunable::RubClearance => law.clearance,
+        Tunable::RubOffset(a) => law.offset[axis(a)],
+        Tunable::RubRegularisation => law.regularisation,
+    })
+}
+
+/// Set an input from the simulation's time on (a set value holds: its rate is zeroed).
+pub fn set_input(sim: &mut Simulation, i: Input, v: &Value) -> Result<(), SimError> {
+    let x = v.real().unwrap_or(f64::NAN);
+    match i {
+        Input::Speed(r) => sim.set_speed(structure(r), x),
+        Input::Unbalance(k) => sim.set_unbalance(k, x),
     }
 }
 
-/// Apply an input or a tunable parameter to a running simulation at time `t`. A set input
-/// holds from `t` on; the other spool's ramp is re-based at `t`.
-pub fn apply(sim: &mut Simulation, t: f64, var: Var, v: &Value) {
-    match (var, v) {
-        (Var::Input(Input::Speed(r)), Value::Real(x)) => {
-            let mut speed = sim.inputs.speed;
-            let mut rate = sim.inputs.speed_rate;
-            for k in 0..2 {
-                speed[k] += rate[k] * (t - sim.inputs.t_set);
-            }
-            speed[axis_of(r)] = *x;
-            rate[axis_of(r)] = 0.0;
-            sim.set_speeds(t, speed, rate);
-        }
-        (Var::Input(Input::Unbalance(k)), Value::Real(x)) => sim.set_unbalance(k, t, *x),
-        (Var::Tunable(p), v) => {
-            let x = v.real().unwrap_or(f64::NAN);
-            let law = &mut sim.rub.law;
-            match p {
-                Tunable::RubEnabled => {
-                    sim.rub.enabled = matches!(v, Value::Boolean(true)) && sim.model.rub.is_some()
-                }
-                Tunable::RubStiffness => law.stiffness = x,
-                Tunable::RubFriction => law.friction = x,
-                Tunable::RubClearance => law.clearance = x,
-                Tunable::RubOffset(a) => law.offset[axis(a)] = x,
-                Tunable::RubRegularisation => law.regularisation = x,
-            }
-        }
-        (Var::Input(_), Value::Integer(_) | Value::Boolean(_) | Value::Str(_))
-        | (Var::Fixed(_) | Var::Output(_), _) => return,
+/// Set an input's rate from the simulation's time on.
+pub fn set_rate(sim: &mut Simulation, i: Input, rate: f64) -> Result<(), SimError> {
+    match i {
+        Input::Speed(r) => sim.set_speed_rate(structure(r), rate),
+        Input::Unbalance(k) => sim.set_unbalance_rate(k, rate),
     }
-    sim.mark_inputs_changed();
 }
 
-/// Apply a new rate of an input to a running simulation at time `t`.
-pub fn apply_rate(sim: &mut Simulation, t: f64, input: Input, rate: f64) {
-    match input {
-        Input::Speed(r) => {
-            let mut speed = sim.inputs.speed;
-            let mut rates = sim.inputs.speed_rate;
-            for k in 0..2 {
-                speed[k] += rates[k] * (t - sim.inputs.t_set);
-            }
-            rates[axis_of(r)] = rate;
-            sim.set_speeds(t, speed, rates);
-        }
-        Input::Unbalance(k) => sim.set_unbalance_rate(k, t, rate),
+/// Set a tunable rub setting from the simulation's time on.
+pub fn set_tunable(sim: &mut Simulation, t: Tunable, v: &Value) -> Result<(), SimError> {
+    let mut rub = sim.rub_settings();
+    let x = v.real().unwrap_or(f64::NAN);
+    let law = &mut rub.law;
+    match t {
+        Tunable::RubEnabled => rub.enabled = matches!(v, Value::Boolean(true)),
+        Tunable::RubStiffness => law.stiffness = x,
+        Tunable::RubFriction => law.friction = x,
+        Tunable::RubClearance => law.clearance = x,
+        Tunable::RubOffset(a) => law.offset[axis(a)] = x,
+        Tunable::RubRegularisation => law.regularisation = x,
     }
+    sim.set_rub_settings(rub)
 }

@@ -290,7 +290,7 @@ impl Params {
         cfg
     }
 
-    /// The simulation these values describe, started at `t0`.
+    /// The simulation these values describe, started at `t0` with the inputs and their rates.
     pub fn build(
         &self,
         resources: &Resources,
@@ -298,13 +298,7 @@ impl Params {
         fallback: &mut dyn FnMut(Fallback),
     ) -> Result<Simulation, BuildError> {
         let cfg = self.sim_config(self.geometry(resources, fallback)?);
-        let speed = self.speeds();
-        let mut sim = Simulation::new(cfg, t0, speed, Some(self.unbalances()))?;
-        sim.set_speeds(t0, speed, self.speed_rates());
-        for (k, rate) in self.unbalance_rates().into_iter().enumerate() {
-            sim.set_unbalance_rate(k, t0, rate);
-        }
-        Ok(sim)
+        Ok(Simulation::new(cfg, t0, self.inputs())?)
     }
 }
 

@@ -10,6 +10,7 @@ use super::table::{
 };
 use super::value::{Number, Value};
 use super::{by_vr, spec_of, variables};
+use crate::sim::InputValues;
 use crate::sim::limits::MAX_SPEED;
 
 /// When a value is set, as far as settability goes (FMI 2.0 section 4.2.4 and table 2.2.7).
@@ -294,6 +295,32 @@ pub fn validate(s: &VarSpec, v: &Value) -> Result<(), ParamError> {
     }
 }
 
+/// Whether `rate` may be the derivative of order `order` of `s`: a Real input, order 1, a
+/// finite number. Returns the input.
+pub fn check_rate(s: &VarSpec, order: i32, rate: f64) -> Result<Input, ParamError> {
+    let input = match (s.causality, s.ty, s.var) {
+        (Causality::Input, Type::Real, Var::Input(i)) => i,
+        _ => {
+            return Err(ParamError::NoDerivative {
+                name: s.name.clone(),
+            });
+        }
+    };
+    if order != 1 {
+        return Err(ParamError::DerivativeOrder {
+            name: s.name.clone(),
+            order,
+        });
+    }
+    if !rate.is_finite() {
+        return Err(ParamError::DerivativeNotFinite {
+            name: s.name.clone(),
+            value: rate,
+        });
+    }
+    Ok(input)
+}
+
 /// The slot of an input's rate in [`Params::rates`].
 fn rate_slot(var: Var) -> Option<usize> {
     match var {
@@ -306,6 +333,32 @@ fn rate_slot(var: Var) -> Option<usize> {
 
 /// The number of input rates: the two speeds, then one unbalance per disc.
 pub const RATES: usize = 2 + DISCS;
+
+/// Values of a group of variables in table order, and whether the importer set each.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Values {
+    pub values: Vec<Value>,
+    pub explicit: Vec<bool>,
+}
+
+/// The two groups of settable variables, as FMU states keep them.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Group {
+    /// The fixed parameters, which a simulation is built from.
+    Fixed,
+    /// The inputs and tunable parameters, which a running simulation owns.
+    Owned,
+}
+
+impl Group {
+    fn has(self, s: &VarSpec) -> bool {
+        match (self, s.var) {
+            (Group::Fixed, Var::Fixed(_)) | (Group::Owned, Var::Input(_) | Var::Tunable(_)) => true,
+            (Group::Fixed, Var::Input(_) | Var::Tunable(_) | Var::Output(_))
+            | (Group::Owned, Var::Fixed(_) | Var::Output(_)) => false,
+        }
+    }
+}
 
 /// The value of every parameter and input, whether the importer set it, and the inputs' rates
 /// from fmi2SetRealInputDerivatives. Indexed like [`variables`]; outputs hold their zero.
@@ -336,32 +389,39 @@ impl Params {
         }
     }
 
-    /// Saved values, checked like set ones: every parameter and input of the right type and
-    /// accepted, finite rates.
+    /// A store from saved parts, checked like set values: the fixed parameters, and the
+    /// inputs' and tunable parameters' values with the inputs' rates (`None`: their start
+    /// values, as when a simulation's snapshot holds them).
     pub fn from_parts(
-        values: Vec<Value>,
-        explicit: Vec<bool>,
-        rates: Vec<f64>,
+        fixed: Values,
+        pending: Option<(Values, Vec<f64>)>,
     ) -> Result<Self, ParamError> {
-        let vars = variables();
-        if values.len() != vars.len() || explicit.len() != vars.len() || rates.len() != RATES {
+        let mut p = Self::new();
+        let (owned, rates) = match pending {
+            Some((v, r)) => (Some(v), r),
+            None => (None, vec![0.0; RATES]),
+        };
+        let groups = [(Group::Fixed, Some(fixed)), (Group::Owned, owned)];
+        for (group, part) in groups {
+            let Some(part) = part else { continue };
+            let specs: Vec<&VarSpec> = variables().iter().filter(|s| group.has(s)).collect();
+            if part.values.len() != specs.len() || part.explicit.len() != specs.len() {
+                return Err(ParamError::Interface {
+                    values: part.values.len(),
+                    rates: rates.len(),
+                });
+            }
+            for ((s, v), e) in specs.iter().zip(part.values).zip(part.explicit) {
+                validate(s, &v)?;
+                p.values[s.index] = v;
+                p.explicit[s.index] = e;
+            }
+        }
+        if rates.len() != RATES {
             return Err(ParamError::Interface {
-                values: values.len(),
+                values: 0,
                 rates: rates.len(),
             });
-        }
-        for (s, v) in vars.iter().zip(&values) {
-            match s.causality {
-                Causality::Parameter | Causality::Input => validate(s, v)?,
-                Causality::Output if !s.ty.accepts(v) => {
-                    return Err(ParamError::WrongType {
-                        name: s.name.clone(),
-                        vr: s.vr,
-                        ty: s.ty,
-                    });
-                }
-                Causality::Output => {}
-            }
         }
         if let Some(x) = rates.iter().find(|x| !x.is_finite()) {
             return Err(ParamError::DerivativeNotFinite {
@@ -369,19 +429,26 @@ impl Params {
                 value: *x,
             });
         }
-        Ok(Self {
-            values,
-            explicit,
-            rates,
-        })
+        p.rates = rates;
+        Ok(p)
     }
 
-    pub fn values(&self) -> &[Value] {
-        &self.values
+    /// The fixed parameters, in table order: what a simulation is built from.
+    pub fn fixed(&self) -> Values {
+        self.part(Group::Fixed)
     }
 
-    pub fn explicit(&self) -> &[bool] {
-        &self.explicit
+    /// The inputs and tunable parameters, in table order: what a running simulation owns.
+    pub fn owned(&self) -> Values {
+        self.part(Group::Owned)
+    }
+
+    fn part(&self, group: Group) -> Values {
+        let specs = variables().iter().filter(|s| group.has(s));
+        let (values, explicit) = specs
+            .map(|s| (self.values[s.index].clone(), self.explicit[s.index]))
+            .unzip();
+        Values { values, explicit }
     }
 
     /// The inputs' rates: the two speeds (rad/s^2), then the unbalances (kg m/s).
@@ -443,39 +510,27 @@ impl Params {
 
     /// Set the rate of the Real input `s` (fmi2SetRealInputDerivatives, order 1 only).
     pub fn set_rate(&mut self, s: &VarSpec, order: i32, rate: f64) -> Result<(), ParamError> {
-        let slot = match (s.causality, s.ty, rate_slot(s.var)) {
-            (Causality::Input, Type::Real, Some(i)) => i,
-            _ => {
-                return Err(ParamError::NoDerivative {
-                    name: s.name.clone(),
-                });
-            }
-        };
-        if order != 1 {
-            return Err(ParamError::DerivativeOrder {
-                name: s.name.clone(),
-                order,
-            });
+        let input = check_rate(s, order, rate)?;
+        if let Some(i) = rate_slot(Var::Input(input)) {
+            self.rates[i] = rate;
         }
-        if !rate.is_finite() {
-            return Err(ParamError::DerivativeNotFinite {
-                name: s.name.clone(),
-                value: rate,
-            });
-        }
-        self.rates[slot] = rate;
         Ok(())
     }
 
     /// Whether the fixed parameters (values and explicit flags) are those of `other`: then a
     /// simulation built from either is the same.
     pub fn same_fixed(&self, other: &Params) -> bool {
-        variables().iter().all(|s| {
-            s.causality != Causality::Parameter
-                || s.variability == Variability::Tunable
-                || (self.values[s.index] == other.values[s.index]
-                    && self.explicit[s.index] == other.explicit[s.index])
-        })
+        self.fixed() == other.fixed()
+    }
+
+    /// The inputs and their rates, as a simulation starts from them.
+    pub fn inputs(&self) -> InputValues {
+        InputValues {
+            speed: self.speeds(),
+            speed_rate: self.speed_rates(),
+            unbalance: self.unbalances(),
+            unbalance_rate: self.unbalance_rates(),
+        }
     }
 
     /// The speeds, LP and HP (rad/s).
@@ -580,18 +635,30 @@ mod tests {
 
     #[test]
     fn saved_values_are_checked() {
-        let p = Params::new();
-        let back = Params::from_parts(
-            p.values().to_vec(),
-            p.explicit().to_vec(),
-            p.rates().to_vec(),
-        );
+        let mut p = Params::new();
+        set(
+            &mut p,
+            "damping.alpha",
+            Value::Real(3.0),
+            Phase::Configuring,
+        )
+        .unwrap();
+        set(&mut p, "lp.speed", Value::Real(30.0), Phase::Configuring).unwrap();
+        let back = Params::from_parts(p.fixed(), Some((p.owned(), p.rates().to_vec())));
         assert_eq!(back.as_ref(), Ok(&p));
-        let mut values = p.values().to_vec();
-        values[spec_of(Var::Fixed(Fixed::RayleighAlpha)).unwrap().index] = Value::Real(-1.0);
-        let e = Params::from_parts(values, p.explicit().to_vec(), p.rates().to_vec());
-        assert!(e.is_err());
-        let e = Params::from_parts(Vec::new(), Vec::new(), Vec::new()).unwrap_err();
+        // Without the owned part: the start values, nothing set.
+        let fixed_only = Params::from_parts(p.fixed(), None).unwrap();
+        assert!(fixed_only.same_fixed(&p));
+        assert!(!fixed_only.is_explicit(Var::Input(Input::Speed(Rotor::Lp))));
+        let mut fixed = p.fixed();
+        let alpha = variables()
+            .iter()
+            .filter(|s| matches!(s.var, Var::Fixed(_)))
+            .position(|s| s.name == "damping.alpha")
+            .unwrap();
+        fixed.values[alpha] = Value::Real(-1.0);
+        assert!(Params::from_parts(fixed, None).is_err());
+        let e = Params::from_parts(Values::default(), None).unwrap_err();
         assert!(matches!(e, ParamError::Interface { .. }));
     }
 }

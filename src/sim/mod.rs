@@ -1,0 +1,643 @@
+//! Simulation: parameters -> assembled model -> integrator, advanced in time with the rub law.
+//! No FFI here; the FMU and the tests drive it the same way.
+//!
+//! Time stepping: a communication step H is split into `n = ceil(H / step)` equal sub-steps of
+//! the HHT-alpha integrator ([`crate::solver`]). The rub acts on five contact DOFs (disc 1's
+//! ux, uy, rz and the casing node's ux, uy); with the linear part condensed on them, a sub-step is
+//! two dense products plus a 5 x 5 Newton iteration with the law's exact tangent.
+//!
+//! The simulation is the one owner of time, the inputs ([`inputs`]) and the rub settings. When
+//! an input or a rub setting is set, the loads, contact forces and accelerations restart at the
+//! current time from `M a = B p - D v - K u` before the next step (inputs are held from the
+//! communication point on, so forces and accelerations jump there).
+//!
+//! Files: [`config`] (what is fixed at the build), [`inputs`] (inputs and rub settings, their
+//! ranges and ramps), [`loads`] (the load columns B and the unbalance loads), [`state`],
+//! [`outputs`] (what is reported), [`snapshot`] (the state as numbers), [`error`].
+
+mod config;
+mod error;
+mod inputs;
+pub mod limits;
+mod loads;
+mod outputs;
+mod snapshot;
+mod state;
+
+use faer::linalg::matmul::matmul;
+use faer::{Accum, Mat, Par, Side};
+
+use crate::analysis::modal::Speeds;
+use crate::analysis::response::unbalance_response;
+use crate::contact::{RubElement, RubLaw, RubState};
+use crate::model::{Dof, Model, ModelOptions, TorsionBc};
+use crate::solver::{
+    ElementContext, FactorError, Hht, Integrator, LinearSystem, NonlinearElement, Settings, Step,
+    StepError,
+};
+use inputs::{Inputs, SPEED_NAMES, check_rub_law, check_speed};
+use loads::{RubDofs, rotor_index};
+use state::State;
+
+pub use crate::contact::{PENETRATION_LIMIT_FACTOR, PENETRATION_LIMIT_FLOOR};
+pub use crate::model::Structure;
+pub use config::{
+    DEFAULT_STEP, DIVERGED_DISPLACEMENT, MAX_SUBSTEPS, REFACTOR_RELATIVE, STATE_LIMIT, SimConfig,
+};
+pub use error::{SimError, time};
+pub use inputs::{InputValues, RubSettings};
+pub use limits::{MAX_RUB_STIFFNESS, MAX_SPEED, MIN_STEP};
+
+pub struct Simulation {
+    model: Model,
+    config: SimConfig,
+    b: Mat<f64>,
+    rub_dofs: Option<RubDofs>,
+    rub: RubSettings,
+    inputs: Inputs,
+    state: State,
+    integrator: Integrator,
+    /// Each rotor's clamped drive DOF in the full numbering (for its reaction).
+    clamps: [Option<usize>; 2],
+    /// M^-1, to restart the accelerations when the inputs jump.
+    m_inv: Mat<f64>,
+    r0: Mat<f64>,
+    /// Inputs or rub settings changed since the last step: the next step first re-evaluates
+    /// the loads and accelerations at the current time with the new values.
+    inputs_changed: bool,
+}
+
+/// The model's matrices and the load columns as the integrator's linear system.
+fn linear_system<'a>(model: &'a Model, b: &'a Mat<f64>) -> LinearSystem<'a> {
+    LinearSystem {
+        m: &model.m,
+        k: &model.k,
+        c: &model.c,
+        g_lp: &model.g_lp,
+        g_hp: &model.g_hp,
+        b,
+    }
+}
+
+impl Simulation {
+    /// Build the model and the integrator; the state starts at rest (or in the linear steady
+    /// state) at `t0` with the given inputs and their rates. The rub settings come from the
+    /// configuration (the geometry's rub pair and `rub_enabled`).
+    pub fn new(config: SimConfig, t0: f64, inputs: InputValues) -> Result<Self, SimError> {
+        let model = Model::build(
+            &config.geometry,
+            ModelOptions {
+                casing: config.casing,
+                torsion: config.torsion,
+            },
+        )?;
+        Self::with_model(config, model, t0, inputs)
+    }
+
+    /// [`Self::new`] for a model already built from the configuration.
+    fn with_model(
+        config: SimConfig,
+        model: Model,
+        t0: f64,
+        inputs: InputValues,
+    ) -> Result<Self, SimError> {
+        if !t0.is_finite() {
+            return Err(SimError::Config {
+                name: "start time".into(),
+                value: t0,
+                reason: "must be finite".into(),
+            });
+        }
+        if !(config.step.is_finite() && config.step > 0.0) {
+            return Err(SimError::Config {
+                name: "solver.step".into(),
+                value: config.step,
+                reason: "must be a finite number > 0".into(),
+            });
+        }
+        if !(config.hht_alpha.is_finite() && (-1.0 / 3.0..=0.0).contains(&config.hht_alpha)) {
+            return Err(SimError::Config {
+                name: "solver.hht_alpha".into(),
+                value: config.hht_alpha,
+                reason: "must lie in [-1/3, 0]".into(),
+            });
+        }
+        let n = model.n();
+        let (b, rub_dofs) = loads::load_columns(&model);
+        let m_cols = b.ncols();
+        let law = config.geometry.rub.as_ref().map(|r| RubLaw {
+            stiffness: r.stiffness_N_per_m,
+            friction: r.friction_coefficient,
+            clearance: r.clearance_m,
+            offset: [r.casing_offset_x_m, r.casing_offset_y_m],
+            disc_radius: r.disc_radius_m,
+            regularisation: r.friction_regularisation_m_per_s,
+        });
+        let rub = RubSettings {
+            enabled: law.is_some() && config.rub_enabled,
+            law: law.unwrap_or(RubLaw {
+                stiffness: 0.0,
+                friction: 0.0,
+                clearance: 1.0,
+                offset: [0.0, 0.0],
+                disc_radius: 1.0,
+                regularisation: 1.0,
+            }),
+        };
+        let inputs = Inputs::new(inputs, t0, model.discs.len())?;
+        let mut clamps = [None, None];
+        for s in [Structure::Lp, Structure::Hp] {
+            if model.options.torsion == TorsionBc::DriveClamped
+                && let Some(dn) = model.geometry.beam(s).and_then(|b| b.drive_node)
+            {
+                clamps[rotor_index(s)] = model.layout.full_dof(s, dn - 1, Dof::Rz);
+            }
+        }
+        let settings = Settings {
+            hht: Hht {
+                alpha: config.hht_alpha,
+            },
+            refactor_relative: config.refactor_relative,
+            max_displacement: DIVERGED_DISPLACEMENT,
+        };
+        // The integrator's buffers are sized for the rub element, enabled or not.
+        let sizing = rub_dofs.as_ref().map(|rd| RubElement::new(rub.law, rd.at));
+        let elements: Vec<&dyn NonlinearElement> =
+            sizing.iter().map(|e| e as &dyn NonlinearElement).collect();
+        let integrator = Integrator::new(
+            &linear_system(&model, &b),
+            settings,
+            config.step,
+            inputs.speed,
+            &elements,
+        )
+        .map_err(|e| step_error(&model, &rub, e, t0))?;
+        let mut sim = Simulation {
+            b,
+            rub_dofs,
+            rub,
+            state: State::rest(t0, inputs.speed, n, m_cols),
+            inputs,
+            integrator,
+            clamps,
+            m_inv: Mat::zeros(n, n),
+            r0: Mat::zeros(n, 1),
+            inputs_changed: false,
+            config,
+            model,
+        };
+        sim.initialise()?;
+        Ok(sim)
+    }
+
+    /// Compute the initial state at the current time from the current inputs: rest or the
+    /// linear steady state, the loads, contact forces and consistent accelerations (as after an
+    /// input jump, [`Self::restart_loads`]).
+    fn initialise(&mut self) -> Result<(), SimError> {
+        for (name, v) in SPEED_NAMES.into_iter().zip(self.inputs.speed) {
+            check_speed(name, v)?;
+        }
+        let n = self.model.n();
+        self.state.omega = self.inputs.speed;
+        let x = &mut self.state.x;
+        x.u.fill(0.0);
+        x.v.fill(0.0);
+        if self.config.start_steady {
+            let speeds = Speeds {
+                lp: self.state.omega[0],
+                hp: self.state.omega[1],
+            };
+            // The response module uses the discs' geometry unbalances; scale to the inputs.
+            let mut model = self.model.clone();
+            for (d, &u) in model.discs.iter_mut().zip(&self.inputs.unbalance) {
+                d.unbalance_kg_m = u;
+            }
+            let r = unbalance_response(&model, speeds)
+                .map_err(|e| SimError::BadState(e.to_string()))?;
+            // x(t) = Re(X e^{i w (t - t0)}) with the spool angles zero at t0.
+            for i in 0..n {
+                let (xl, xh) = (r.lp.x[i], r.hp.x[i]);
+                x.u[(i, 0)] = xl.re + xh.re;
+                x.v[(i, 0)] = -(r.lp.omega * xl.im + r.hp.omega * xh.im);
+            }
+        }
+        let llt = self
+            .model
+            .m
+            .llt(Side::Lower)
+            .map_err(|_| SimError::BadState("mass matrix not positive definite".into()))?;
+        self.m_inv = faer::linalg::solvers::DenseSolveCore::inverse(&llt);
+        // M a0 = B p0 - D v0 - K u0.
+        self.restart_loads()?;
+        let finite = |m: &Mat<f64>| m.col_as_slice(0).iter().all(|x| x.is_finite());
+        let x = &self.state.x;
+        if !(finite(&x.u) && finite(&x.v) && finite(&x.a)) {
+            return Err(SimError::NonFiniteStart);
+        }
+        Ok(())
+    }
+
+    /// The rub pair's state at the current state, if the rub is enabled and in contact.
+    fn contact_at_state(&self) -> Option<RubState> {
+        let rd = self.rub_dofs.as_ref().filter(|_| self.rub.enabled)?;
+        let x = &self.state.x;
+        let (q, qd) = rd.at.gather(x.u.col_as_slice(0), x.v.col_as_slice(0));
+        let g = self
+            .rub
+            .law
+            .evaluate(&q, &qd, self.state.omega[rd.at.spool]);
+        g.in_contact.then_some(g)
+    }
+
+    /// Advance from [`Self::time`] by `h_comm`, in `ceil(h_comm / step)` equal sub-steps (the
+    /// count is computed here, once); a step too short or needing too many sub-steps is refused
+    /// before anything changes. On failure the state stays at the last completed sub-step and
+    /// the error says why; [`Self::time`] is then the last successful time.
+    pub fn advance(&mut self, h_comm: f64) -> Result<(), SimError> {
+        let tc = self.state.t;
+        let nsub = self.substeps(h_comm)?;
+        let h = h_comm / nsub as f64;
+        for k in 1..=nsub {
+            let t1 = tc + h_comm * (k as f64 / nsub as f64);
+            self.substep(h, t1)?;
+        }
+        Ok(())
+    }
+
+    /// The number of internal steps for a communication step `h_comm`, `ceil(h_comm / step)`;
+    /// an error below [`MIN_STEP`] or beyond [`MAX_SUBSTEPS`].
+    fn substeps(&self, h_comm: f64) -> Result<usize, SimError> {
+        if h_comm < MIN_STEP {
+            return Err(SimError::StepTooShort { h_comm });
+        }
+        let n = ((h_comm / self.config.step) - 1e-9).ceil().max(1.0);
+        if n.is_finite() && n <= MAX_SUBSTEPS {
+            Ok(n as usize)
+        } else {
+            Err(SimError::TooManySubsteps {
+                h_comm,
+                step: self.config.step,
+            })
+        }
+    }
+
+    /// One integrator step of size h ending at t1; on an error the state is unchanged.
+    fn substep(&mut self, h: f64, t1: f64) -> Result<(), SimError> {
+        let (omega1, accel) = self.inputs.speeds_at(t1);
+        for (name, v) in SPEED_NAMES.into_iter().zip(omega1) {
+            check_speed(name, v)?;
+        }
+        if self.inputs_changed {
+            self.restart_loads()?;
+        }
+        let omega0 = self.state.omega;
+        let phi1 = [
+            self.state.phi[0] + 0.5 * h * (omega0[0] + omega1[0]),
+            self.state.phi[1] + 0.5 * h * (omega0[1] + omega1[1]),
+        ];
+        loads::external_loads(
+            self.integrator.next_loads(),
+            &self.model,
+            &self.inputs,
+            t1,
+            phi1,
+            omega1,
+            accel,
+        );
+        let step = Step {
+            h,
+            omega0,
+            end: ElementContext {
+                t: t1,
+                phi: phi1,
+                omega: omega1,
+                accel,
+            },
+            acted: self.state.rub.in_contact,
+        };
+        let mut rub = match &self.rub_dofs {
+            Some(rd) if self.rub.enabled => Some(RubElement::new(self.rub.law, rd.at)),
+            _ => None,
+        };
+        let mut one: [&mut dyn NonlinearElement; 1];
+        let elements: &mut [&mut dyn NonlinearElement] = match rub.as_mut() {
+            Some(e) => {
+                one = [e];
+                &mut one
+            }
+            None => &mut [],
+        };
+        self.integrator
+            .step(
+                &linear_system(&self.model, &self.b),
+                &mut self.state.x,
+                &step,
+                elements,
+            )
+            .map_err(|e| step_error(&self.model, &self.rub, e, t1))?;
+        self.state.t = t1;
+        self.state.phi = phi1;
+        self.state.omega = omega1;
+        self.state.rub = rub.map_or_else(RubState::default, |e| *e.state());
+        Ok(())
+    }
+
+    /// Loads, contact forces and accelerations at the current time from the current inputs:
+    /// `M a0 = B p0 - (C + Omega G) v0 - K u0`, after an input or rub setting jumped.
+    fn restart_loads(&mut self) -> Result<(), SimError> {
+        let t0 = self.state.t;
+        let (omega0, accel0) = self.inputs.speeds_at(t0);
+        for (name, v) in SPEED_NAMES.into_iter().zip(omega0) {
+            check_speed(name, v)?;
+        }
+        self.state.omega = omega0;
+        loads::external_loads(
+            &mut self.state.x.p,
+            &self.model,
+            &self.inputs,
+            t0,
+            self.state.phi,
+            omega0,
+            accel0,
+        );
+        self.state.rub = RubState::default();
+        if let Some(g) = self.contact_at_state()
+            && let Some(rd) = &self.rub_dofs
+        {
+            let col = rd.at.first_column;
+            for j in 0..5 {
+                self.state.x.p[(col + j, 0)] = g.force[j];
+            }
+            self.state.rub = g;
+        }
+        let x = &self.state.x;
+        let m = &self.model;
+        matmul(
+            self.r0.as_mut(),
+            Accum::Replace,
+            self.b.as_ref(),
+            x.p.as_ref(),
+            1.0,
+            Par::Seq,
+        );
+        for (a, y, scale) in [
+            (&m.c, &x.v, -1.0),
+            (&m.g_lp, &x.v, -omega0[0]),
+            (&m.g_hp, &x.v, -omega0[1]),
+            (&m.k, &x.u, -1.0),
+        ] {
+            matmul(
+                self.r0.as_mut(),
+                Accum::Add,
+                a.as_ref(),
+                y.as_ref(),
+                scale,
+                Par::Seq,
+            );
+        }
+        matmul(
+            self.state.x.a.as_mut(),
+            Accum::Replace,
+            self.m_inv.as_ref(),
+            self.r0.as_ref(),
+            1.0,
+            Par::Seq,
+        );
+        self.inputs_changed = false;
+        Ok(())
+    }
+
+    pub fn time(&self) -> f64 {
+        self.state.t
+    }
+
+    /// The assembled model.
+    pub fn model(&self) -> &Model {
+        &self.model
+    }
+
+    /// The configuration the simulation was built with.
+    pub fn config(&self) -> &SimConfig {
+        &self.config
+    }
+
+    /// The inputs as they act at the current time (ramps evaluated at [`Self::time`]), with
+    /// their rates.
+    pub fn inputs(&self) -> InputValues {
+        self.inputs.values_at(self.state.t)
+    }
+
+    /// Hold a spool's speed (rad/s) at `value` from the current time on (its rate zeroed; the
+    /// other spool's ramp is re-based at the current time).
+    pub fn set_speed(&mut self, spool: Structure, value: f64) -> Result<(), SimError> {
+        self.inputs.set_speed(self.state.t, spool, value)?;
+        self.inputs_changed = true;
+        Ok(())
+    }
+
+    /// Let a spool's speed change at `rate` (rad/s^2) from its value at the current time on.
+    pub fn set_speed_rate(&mut self, spool: Structure, rate: f64) -> Result<(), SimError> {
+        self.inputs.set_speed_rate(self.state.t, spool, rate)?;
+        self.inputs_changed = true;
+        Ok(())
+    }
+
+    /// Hold disc `disc`'s unbalance (kg m) at `value` from the current time on (its rate
+    /// zeroed).
+    pub fn set_unbalance(&mut self, disc: usize, value: f64) -> Result<(), SimError> {
+        self.inputs.set_unbalance(self.state.t, disc, value)?;
+        self.inputs_changed = true;
+        Ok(())
+    }
+
+    /// Let disc `disc`'s unbalance change at `rate` (kg m/s) from its value at the current
+    /// time on.
+    pub fn set_unbalance_rate(&mut self, disc: usize, rate: f64) -> Result<(), SimError> {
+        self.inputs.set_unbalance_rate(self.state.t, disc, rate)?;
+        self.inputs_changed = true;
+        Ok(())
+    }
+
+    /// The tunable rub settings.
+    pub fn rub_settings(&self) -> RubSettings {
+        self.rub
+    }
+
+    /// Replace the rub settings from the current time on (loads and accelerations restart
+    /// there, as after a set input). Validated; `enabled` is forced false when the model has
+    /// no rub pair; the disc radius is the geometry's.
+    pub fn set_rub_settings(&mut self, rub: RubSettings) -> Result<(), SimError> {
+        check_rub_law(&rub.law, self.rub.law.disc_radius)?;
+        self.rub = RubSettings {
+            enabled: rub.enabled && self.rub_dofs.is_some(),
+            law: rub.law,
+        };
+        self.inputs_changed = true;
+        Ok(())
+    }
+
+    /// Free DOF value of u, v or a (`which` 0, 1, 2) at a node, 0 where the DOF does not exist or
+    /// is constrained. Casing nodes of the point-mass variant all read the point mass.
+    pub fn node_value(&self, s: Structure, node: usize, dof: Dof, which: usize) -> f64 {
+        outputs::node_value(&self.model, &self.state, s, node, dof, which)
+    }
+
+    /// The rub pair's current state (zero forces when out of contact or disabled).
+    pub fn rub_state(&self) -> &RubState {
+        &self.state.rub
+    }
+
+    /// The rub torque about +z on a rotor (N m; negative opposes a positive spin).
+    pub fn rub_torque(&self, rotor: Structure) -> f64 {
+        outputs::rub_torque(self.rub_dofs.as_ref(), &self.state, rotor)
+    }
+
+    /// The reaction torque of the drive clamp of a rotor (N m about +z), 0 for free-free torsion.
+    pub fn drive_torque(&self, rotor: Structure) -> f64 {
+        outputs::drive_torque(&self.model, &self.clamps, &self.state, rotor)
+    }
+
+    /// Load carried by bearing j: `K (u_a - u_b) + C (v_a - v_b)` (N), the force end a exerts on
+    /// end b (on the ground for a bearing to ground).
+    pub fn bearing_force(&self, j: usize) -> [f64; 2] {
+        outputs::bearing_force(&self.model, &self.state, j)
+    }
+
+    /// A spool's angle phi (rad); 0 for the casing.
+    pub fn angle(&self, spool: Structure) -> f64 {
+        outputs::angle(&self.state, spool)
+    }
+
+    /// Vibration energy `v^T M v / 2 + u^T K u / 2` (J).
+    pub fn energy(&self) -> f64 {
+        outputs::energy(&self.model, &self.state)
+    }
+
+    /// Everything needed to continue exactly, as numbers ([`snapshot`]): time, spool angles
+    /// and speeds, u, v, a, loads, the inputs with their rates, the rub settings and the
+    /// pending-restart flag.
+    pub fn snapshot(&self) -> Vec<f64> {
+        snapshot::snapshot(&self.state, &self.inputs, &self.rub, self.inputs_changed)
+    }
+
+    /// Restore [`Self::snapshot`] output after validating it (nothing changes if it is
+    /// refused); the rub state is re-evaluated from it.
+    pub fn restore(&mut self, x: &[f64]) -> Result<(), SimError> {
+        let dims = (self.model.n(), self.b.ncols(), self.model.discs.len());
+        let r = snapshot::restore(x, dims, self.rub.law.disc_radius, self.rub_dofs.is_some())?;
+        self.state = r.state;
+        self.inputs = r.inputs;
+        self.rub = r.rub;
+        self.state.rub = self.contact_at_state().unwrap_or_default();
+        self.inputs_changed = r.pending;
+        Ok(())
+    }
+}
+
+/// A refused step (or a failed factorisation at the build) as a simulation error at time t.
+fn step_error(model: &Model, rub: &RubSettings, e: StepError, t: f64) -> SimError {
+    match e {
+        StepError::Factor(f) => singular(model, f),
+        StepError::Newton {
+            iterations,
+            residual,
+        } => SimError::NewtonDiverged {
+            t,
+            iterations,
+            residual,
+        },
+        // The rub is the only nonlinear element.
+        StepError::OutOfRange { range, .. } => SimError::Penetration {
+            t,
+            penetration: range.value,
+            clearance: rub.law.clearance,
+            stiffness: rub.law.stiffness,
+        },
+        StepError::Diverged { max_displacement } => SimError::Diverged {
+            t,
+            max_displacement,
+        },
+        StepError::BadElement { element } => SimError::BadState(format!(
+            "nonlinear element {element} does not fit the model"
+        )),
+    }
+}
+
+/// A failed factorisation, with the failing pivot's structure, node and DOF.
+fn singular(model: &Model, e: FactorError) -> SimError {
+    match e {
+        FactorError::Pivot {
+            h,
+            pivot,
+            dof,
+            value,
+            ..
+        } => match model.layout.describe_free(dof) {
+            Some((structure, node, dof)) => SimError::SingularPivot {
+                h,
+                pivot,
+                structure,
+                node,
+                dof,
+                value,
+            },
+            None => SimError::Singular { h },
+        },
+        FactorError::NotFinite { h } => SimError::Singular { h },
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::Geometry;
+
+    /// A DOF with no mass, stiffness or damping (its rows and columns zeroed in a crafted
+    /// model) makes the effective matrix singular there: the message names its node and DOF.
+    #[test]
+    fn a_singular_effective_matrix_names_the_node_and_dof() {
+        let config = SimConfig::new(Geometry::default_model());
+        let mut model = Model::build(
+            &config.geometry,
+            ModelOptions {
+                casing: config.casing,
+                torsion: config.torsion,
+            },
+        )
+        .unwrap();
+        let i = model.layout.free_dof(Structure::Lp, 4, Dof::Uy).unwrap();
+        for a in [
+            &mut model.m,
+            &mut model.k,
+            &mut model.c,
+            &mut model.g_lp,
+            &mut model.g_hp,
+        ] {
+            for j in 0..a.ncols() {
+                a[(i, j)] = 0.0;
+                a[(j, i)] = 0.0;
+            }
+        }
+        let inputs = InputValues::from_geometry(&config.geometry, [100.0, -170.0]);
+        let Err(e) = Simulation::with_model(config, model, 0.0, inputs) else {
+            panic!("a singular effective matrix must be refused");
+        };
+        let SimError::SingularPivot {
+            structure,
+            node,
+            dof,
+            value,
+            ..
+        } = e
+        else {
+            panic!("not a pivot error: {e}");
+        };
+        assert_eq!(
+            (structure, node, dof, value),
+            (Structure::Lp, 4, Dof::Uy, 0.0)
+        );
+        let msg = e.to_string();
+        assert!(msg.contains("(LP node 5, uy) is 0.000e0"), "{msg}");
+        assert!(msg.contains("`solver.step`"), "{msg}");
+    }
+}
