@@ -298,9 +298,9 @@ pub fn validate(s: &VarSpec, v: &Value) -> Result<(), ParamError> {
 /// Whether `rate` may be the derivative of order `order` of `s`: a Real input, order 1, a
 /// finite number. Returns the input.
 pub fn check_rate(s: &VarSpec, order: i32, rate: f64) -> Result<Input, ParamError> {
-    let input = match (s.causality, s.ty, s.var) {
-        (Causality::Input, Type::Real, Var::Input(i)) => i,
-        _ => {
+    let input = match s.var {
+        Var::Input(i) if s.ty == Type::Real => i,
+        Var::Input(_) | Var::Tunable(_) | Var::Fixed(_) | Var::Output(_) => {
             return Err(ParamError::NoDerivative {
                 name: s.name.clone(),
             });
