@@ -122,4 +122,22 @@ fn a_state_whose_two_times_differ_is_refused() {
         "{:?}",
         f.since(m)
     );
+    // Both times moved together still disagree with the simulation's own time: refused when
+    // the state is set.
+    saved.time = 0.5e-3;
+    let crafted: Vec<std::ffi::c_char> = state::encode(&saved).iter().map(|b| *b as _).collect();
+    let (st, p) = f.deserialize(&crafted);
+    assert_eq!(st, Fmi2Status::Ok, "well framed");
+    let m = f.mark();
+    assert_eq!(f.restore(p), Fmi2Status::Error);
+    let needles = [
+        "fmi2SetFMUstate",
+        "its time 0.0005 s is not its simulation's time 0.001 s",
+    ];
+    assert!(
+        logged(&f.since(m), Fmi2Status::Error, &needles),
+        "{:?}",
+        f.since(m)
+    );
+    assert_eq!(f.restore(s), Fmi2Status::Ok);
 }

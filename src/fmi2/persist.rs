@@ -72,9 +72,9 @@ impl Instance {
                     .map_err(|e| Failure::Rejected(Rejected::Simulation(e)))?;
                 if sim.time() != saved.time {
                     return Err(Failure::Rejected(Rejected::Contents(
-                        StateError::TimesDiffer {
+                        StateError::SnapshotTime {
                             time: saved.time,
-                            last: sim.time(),
+                            snapshot: sim.time(),
                         },
                     )));
                 }

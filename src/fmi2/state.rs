@@ -106,6 +106,11 @@ pub enum StateError {
         time: f64,
         start: f64,
     },
+    /// A time other than that of the simulation's snapshot (found when it is restored).
+    SnapshotTime {
+        time: f64,
+        snapshot: f64,
+    },
     /// A NULL `fmi2FMUstate`.
     Null,
     /// A pointer that is not a live state of this instance.
@@ -151,6 +156,10 @@ impl fmt::Display for StateError {
                 } else {
                     "a simulation, not pending values"
                 }
+            ),
+            StateError::SnapshotTime { time, snapshot } => write!(
+                f,
+                "its time {time} s is not its simulation's time {snapshot} s"
             ),
             StateError::PendingTime { time, start } => write!(
                 f,
