@@ -5,15 +5,35 @@
 //! hash of the XML rendered with an empty `guid` attribute, so it changes exactly when the
 //! interface does.
 
-// The library compiles these two files too, and its build reports their lints: do not report
-// them twice (or with the build script's narrower use, as dead code) here.
+// The library compiles these files too, and its build reports their lints: do not report them
+// twice (or with the build script's narrower use, as dead code) here.
 #[allow(dead_code, clippy::all)]
 #[path = "src/model/geometry.rs"]
 mod geometry;
 
 #[allow(dead_code, clippy::all)]
+#[path = "src/sim/limits.rs"]
+mod limits;
+
+#[allow(dead_code, clippy::all)]
+#[path = "src/vars/ranges.rs"]
+mod ranges;
+
+#[allow(dead_code, clippy::all)]
+#[path = "src/vars/spec.rs"]
+mod spec;
+
+#[allow(dead_code, unused_imports, clippy::all)]
 #[path = "src/vars/table.rs"]
 mod table;
+
+#[allow(dead_code, clippy::all)]
+#[path = "src/vars/value.rs"]
+mod value;
+
+#[allow(dead_code, clippy::all)]
+#[path = "src/vars/vr.rs"]
+mod vr;
 
 use std::io;
 use std::path::PathBuf;
@@ -21,9 +41,8 @@ use std::path::PathBuf;
 use quick_xml::Writer;
 use quick_xml::events::{BytesDecl, Event};
 
-use table::{Causality, Start, Type, VarSpec, Variability};
-
-const MODEL_IDENTIFIER: &str = "DualRotorCasing";
+use table::{Causality, MODEL_IDENTIFIER, Type, VarSpec, Variability};
+use value::Value;
 const DESCRIPTION: &str = "Rub-impact dynamics of a dual-rotor aero-engine (LP and HP Timoshenko-beam rotors on \
 bearings) with its casing: spool speeds and disc unbalances in; node, disc, bearing and rub \
 responses out";
@@ -34,7 +53,12 @@ const BASE_UNITS: [&str; 8] = ["kg", "m", "s", "A", "K", "mol", "cd", "rad"];
 fn main() {
     for f in [
         "build.rs",
+        "src/sim/limits.rs",
+        "src/vars/ranges.rs",
+        "src/vars/spec.rs",
         "src/vars/table.rs",
+        "src/vars/value.rs",
+        "src/vars/vr.rs",
         "src/model/geometry.rs",
         "data/default-geometry.json",
     ] {
@@ -43,7 +67,11 @@ fn main() {
 
     let g = geometry::Geometry::from_json(geometry::DEFAULT_GEOMETRY_JSON)
         .unwrap_or_else(|e| panic!("data/default-geometry.json: {e}"));
-    let vars = table::table(&g);
+    assert!(
+        vr::fits(&table::INTERFACE),
+        "the interface's sizes exceed the value-reference blocks of src/vars/vr.rs"
+    );
+    let vars = table::table(&g, &table::INTERFACE);
     check(&vars);
 
     let unsigned = render(&vars, "").expect("render modelDescription.xml");
@@ -61,15 +89,38 @@ fn main() {
 
 /// Fail the build early on a table that could not be rendered into a valid file.
 fn check(vars: &[VarSpec]) {
+    let mut seen = std::collections::BTreeMap::new();
     for (i, v) in vars.iter().enumerate() {
-        assert_eq!(
-            v.vr as usize,
-            i + 1,
-            "{}: value reference must be its 1-based position",
-            v.name
-        );
-        if let Some(Start::Real(x)) = &v.start {
+        assert_eq!(v.index, i, "{}: index must be its position", v.name);
+        if let Some(other) = seen.insert(v.vr, &v.name) {
+            panic!("{} and {other} share the value reference {}", v.name, v.vr);
+        }
+        if let Some(Value::Real(x)) = &v.start {
             assert!(x.is_finite(), "{}: start value {x} is not finite", v.name);
+        }
+        // Every Real parameter and input declares its range, and starts inside it.
+        let settable_real = v.ty == Type::Real && v.causality != Causality::Output;
+        match (settable_real, v.range, &v.start) {
+            (true, Some((min, max)), Some(Value::Real(x))) => {
+                assert!(
+                    min.is_finite() && max.is_finite() && min <= max,
+                    "{}: range [{min}, {max}]",
+                    v.name
+                );
+                assert!(
+                    (min..=max).contains(x),
+                    "{}: start {x} outside [{min}, {max}]",
+                    v.name
+                );
+            }
+            (false, None, _) => {}
+            (true, ..) => panic!(
+                "{}: a Real parameter or input needs a range and a start",
+                v.name
+            ),
+            (false, Some(_), _) => {
+                panic!("{}: only Real parameters and inputs have a range", v.name)
+            }
         }
         if let Some(u) = v.unit {
             let def = table::UNITS.iter().find(|d| d.0 == u);
@@ -127,7 +178,7 @@ fn render(vars: &[VarSpec], guid: &str) -> io::Result<String> {
             ("modelName", MODEL_IDENTIFIER),
             ("guid", guid),
             ("description", DESCRIPTION),
-            ("generationTool", "DualRotorCasing build.rs"),
+            ("generationTool", &format!("{MODEL_IDENTIFIER} build.rs")),
             ("variableNamingConvention", "structured"),
             ("numberOfEventIndicators", "0"),
         ])
@@ -238,7 +289,7 @@ fn default_experiment(w: &mut W) -> io::Result<()> {
     w.create_element("DefaultExperiment")
         .with_attribute(("startTime", "0"))
         .with_attribute(("stopTime", real(table::DEFAULT_STOP_TIME).as_str()))
-        .with_attribute(("stepSize", real(table::DEFAULT_STEP_SIZE).as_str()))
+        .with_attribute(("stepSize", real(limits::DEFAULT_STEP).as_str()))
         .write_empty()?;
     Ok(())
 }
@@ -271,10 +322,10 @@ fn scalar_variable(w: &mut W, v: &VarSpec) -> io::Result<()> {
         .with_attribute(("variability", variability(v.variability)))
         .write_inner_content(|w| {
             let start = v.start.as_ref().map(|s| match s {
-                Start::Real(x) => real(*x),
-                Start::Integer(n) => n.to_string(),
-                Start::Boolean(b) => b.to_string(),
-                Start::String(s) => s.clone(),
+                Value::Real(x) => real(*x),
+                Value::Integer(n) => n.to_string(),
+                Value::Boolean(b) => b.to_string(),
+                Value::Str(s) => s.clone(),
             });
             let mut attrs: Vec<(&str, &str)> = Vec::new();
             let tag = match v.ty {
@@ -292,6 +343,11 @@ fn scalar_variable(w: &mut W, v: &VarSpec) -> io::Result<()> {
             }
             if let Some(du) = v.display_unit {
                 attrs.push(("displayUnit", du));
+            }
+            let range = v.range.map(|(min, max)| (real(min), real(max)));
+            if let Some((min, max)) = &range {
+                attrs.push(("min", min.as_str()));
+                attrs.push(("max", max.as_str()));
             }
             if let Some(s) = &start {
                 attrs.push(("start", s.as_str()));

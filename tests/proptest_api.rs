@@ -22,11 +22,13 @@ use std::sync::Mutex;
 
 use common::fmi::{Args, Entry, Fmu, W3000, vr};
 use dual_rotor_casing::fmi2::ffi::*;
-use dual_rotor_casing::fmi2::instance::{Fsm, Value, interface};
-use dual_rotor_casing::fmi2::state;
+use dual_rotor_casing::fmi2::fsm::Fsm;
+use dual_rotor_casing::fmi2::state::{self, Run};
 use dual_rotor_casing::fmi2::*;
 use dual_rotor_casing::sim::MIN_STEP;
-use dual_rotor_casing::vars::table::{Causality, LOG_CATEGORIES, Start, Type, Variability};
+use dual_rotor_casing::vars::Value;
+use dual_rotor_casing::vars::table::{Causality, LOG_CATEGORIES, Type, Variability};
+use dual_rotor_casing::vars::variables;
 use proptest::prelude::*;
 
 /// Cases per run unless PROPTEST_CASES says otherwise.
@@ -146,8 +148,9 @@ fn real() -> impl Strategy<Value = Real> {
 
 /// Value references: mostly parameters and inputs, also any variable, 0 and unknown ones.
 fn value_reference() -> impl Strategy<Value = u32> {
-    let vars = &interface().0;
-    let n = vars.len() as u32;
+    let vars = variables();
+    let all: Vec<u32> = vars.iter().map(|s| s.vr).collect();
+    let max = all.iter().copied().max().unwrap_or(0);
     let settable: Vec<u32> = vars
         .iter()
         .filter(|s| s.causality != Causality::Output)
@@ -155,8 +158,8 @@ fn value_reference() -> impl Strategy<Value = u32> {
         .collect();
     prop_oneof![
         4 => proptest::sample::select(settable),
-        3 => 1..=n,
-        1 => prop_oneof![Just(0), (n + 1)..=u32::MAX],
+        3 => proptest::sample::select(all),
+        1 => prop_oneof![Just(0), (max + 1)..=u32::MAX],
     ]
 }
 
@@ -255,6 +258,8 @@ const ALL: &[S] = &[
     Error,
 ];
 const GET: &[S] = &[Init, StepComplete, StepFailed, Terminated, Error];
+/// fmi2GetFMUstate: not in the error state (a state taken there would restore the error).
+const TAKE: &[S] = &[Instantiated, Init, StepComplete, StepFailed, Terminated];
 const SET: &[S] = &[Instantiated, Init, StepComplete];
 const STATUS: &[S] = &[StepComplete, StepFailed, Terminated];
 
@@ -295,7 +300,7 @@ struct Model {
 }
 
 fn spec(v: u32) -> Option<&'static dual_rotor_casing::vars::table::VarSpec> {
-    v.checked_sub(1).and_then(|i| interface().0.get(i as usize))
+    dual_rotor_casing::vars::by_vr(v)
 }
 
 /// The sane value of a Real variable for a factor in [0.9, 1.1].
@@ -309,7 +314,7 @@ fn sane(name: &str, start: f64, f: f64) -> f64 {
 
 fn real_start(v: u32) -> f64 {
     match spec(v).and_then(|s| s.start.as_ref()) {
-        Some(Start::Real(x)) => *x,
+        Some(Value::Real(x)) => *x,
         _ => 0.0,
     }
 }
@@ -755,7 +760,7 @@ impl Runner {
                 };
                 let mut p = target.unwrap_or(std::ptr::null_mut());
                 let st = unsafe { fmi2GetFMUstate(c, &mut p) };
-                if self.check("fmi2GetFMUstate", st, mark, expect, ALL)? == Fmi2Status::Ok {
+                if self.check("fmi2GetFMUstate", st, mark, expect, TAKE)? == Fmi2Status::Ok {
                     let saved = Saved {
                         ptr: p,
                         s: self.m.s,
@@ -961,23 +966,30 @@ impl Runner {
                     Craft::Time(t) => s.time = *t,
                     Craft::Stop(t) => s.stop_time = Some(*t),
                     Craft::Value(i, x) => {
-                        let i = i % s.values.len();
-                        s.values[i] = Value::Real(*x);
+                        let i = i % s.fixed.values.len();
+                        s.fixed.values[i] = Value::Real(*x);
                     }
                     Craft::SimNumber(i, x) => {
-                        if let Some(v) = s.sim.as_mut() {
+                        if let Run::Simulation(v) = &mut s.run {
                             let i = i % v.len();
                             v[i] = *x;
                         }
                     }
                     Craft::SimTruncate(n) => {
-                        if let Some(v) = s.sim.as_mut() {
+                        if let Run::Simulation(v) = &mut s.run {
                             v.truncate(n % v.len());
                         }
                     }
-                    Craft::NoSim => s.sim = None,
+                    Craft::NoSim => {
+                        if let Run::Simulation(_) = s.run {
+                            s.run = Run::Pending {
+                                owned: Default::default(),
+                                rates: Vec::new(),
+                            };
+                        }
+                    }
                     Craft::DropValue => {
-                        s.values.pop();
+                        s.fixed.values.pop();
                     }
                 }
                 bytes = state::encode(&s);
@@ -1034,7 +1046,7 @@ impl Runner {
                 ),
                 2 => (
                     "fmi2GetFMUstate",
-                    ALL,
+                    TAKE,
                     e,
                     fmi2GetFMUstate(c, null as *mut Fmi2FmuState),
                 ),
@@ -1087,8 +1099,7 @@ impl Runner {
         for k in 0..20 {
             prop_assert_eq!(f.step(k as f64 * 5e-4, 5e-4), Fmi2Status::Ok);
         }
-        let outputs: Vec<u32> = interface()
-            .0
+        let outputs: Vec<u32> = variables()
             .iter()
             .filter(|s| s.causality == Causality::Output && s.ty == Type::Real)
             .map(|s| s.vr)

@@ -1,218 +1,26 @@
-//! THE variable table of the FMU: names, value references, types, causality, variability,
-//! units and start values. `build.rs` renders `modelDescription.xml` and the GUID from it; the
-//! FMI layer dispatches get/set on it. Dependency-free apart from the geometry module (for the
-//! start values), so that `build.rs` can compile it too.
+//! THE variable table of the FMU: one entry per variable with its name, value reference,
+//! type, causality, variability, unit, range and start value. `build.rs` renders
+//! `modelDescription.xml` and the GUID from it; the FMI layer dispatches get/set on it.
+//! Dependency-free apart from the sibling modules that `build.rs` compiles too (the geometry
+//! for the start values, the limits, the value references and the ranges).
 //!
-//! Value-reference policy: value references are the position in this table, counted from 1.
-//! Append only: a new variable goes at the end; never reorder, rename or remove (importers and
-//! saved experiments refer to value references). The committed `modelDescription/` copy makes
-//! any change visible in review.
+//! Value references are explicit and stable (see [`super::vr`]): a new node, disc or bearing
+//! shifts no other variable's reference. The order of the entries is that of
+//! `<ModelVariables>`, whose 1-based indices `<ModelStructure>` uses; new variables go at the
+//! end of their group. The committed `modelDescription/` copy makes any change visible in
+//! review.
 
 use super::geometry::Geometry;
+use super::limits::DEFAULT_STEP;
+use super::ranges::range;
+use super::value::Value;
+use super::vr::value_reference;
 
-/// Sizes of the interface, fixed by the default geometry; a user geometry must match them.
-pub const LP_NODES: usize = 14;
-pub const HP_NODES: usize = 7;
-pub const CASING_NODES: usize = 16;
-pub const DISCS: usize = 4;
-pub const BEARINGS: usize = 6;
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Causality {
-    Parameter,
-    Input,
-    Output,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Variability {
-    Fixed,
-    Tunable,
-    Continuous,
-    Discrete,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Type {
-    Real,
-    Integer,
-    Boolean,
-    String,
-    /// An enumeration declared in `<TypeDefinitions>`, accessed as Integer.
-    Enumeration(&'static str),
-}
-
-/// The enumeration types: (name, [(item name, value, description)]).
-#[allow(clippy::type_complexity)]
-pub const ENUMERATIONS: &[(&str, &[(&str, i32, &str)])] = &[
-    (
-        "CasingModel",
-        &[
-            ("beam", 1, "15-element Timoshenko beam casing on two mounts"),
-            (
-                "point_mass",
-                2,
-                "one lumped mass at the rub plane; rotor bearings to ground",
-            ),
-        ],
-    ),
-    (
-        "TorsionBoundary",
-        &[
-            (
-                "drive_clamped",
-                1,
-                "torsion held at each rotor's turbine disc",
-            ),
-            ("free_free", 2, "free-free torsion with inertia relief"),
-        ],
-    ),
-];
-
-/// A rotor.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Rotor {
-    Lp,
-    Hp,
-}
-
-/// Which structure a node output belongs to.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Part {
-    Lp,
-    Hp,
-    Casing,
-}
-
-/// A node or disc quantity.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Comp {
-    /// Lateral displacement x (m).
-    Ux,
-    Uy,
-    /// Torsional twist (rad).
-    Rz,
-    /// Lateral acceleration x (m/s2).
-    Ax,
-    Ay,
-}
-
-/// x or y.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Axis {
-    X,
-    Y,
-}
-
-/// What a variable means: the key of the get/set dispatch. Indices are 0-based.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Var {
-    // Inputs.
-    Speed(Rotor),
-    Unbalance(usize),
-    // Tunable parameters.
-    RubEnabled,
-    RubStiffness,
-    RubFriction,
-    RubClearance,
-    RubOffset(Axis),
-    RubRegularisation,
-    // Fixed parameters.
-    UnbalancePhase(usize),
-    BearingStiffness(usize, Axis),
-    BearingDamping(usize, Axis),
-    RayleighAlpha,
-    RayleighBeta,
-    SolverStep,
-    SolverHhtAlpha,
-    SolverStartSteady,
-    CasingModel,
-    TorsionBoundary,
-    Geometry,
-    // Outputs.
-    Node(Part, usize, Comp),
-    Disc(usize, Comp),
-    RubPenetration,
-    RubNormalForce,
-    RubFrictionForce,
-    RubDiscForce(Axis),
-    RubContact,
-    RubSlidingVelocity,
-    BearingForce(usize, Axis),
-    RubTorque(Rotor),
-    DriveTorque(Rotor),
-    Angle(Rotor),
-    VibrationEnergy,
-}
-
-/// A start value.
-#[derive(Debug, Clone, PartialEq)]
-pub enum Start {
-    Real(f64),
-    Integer(i32),
-    Boolean(bool),
-    String(String),
-}
-
-#[derive(Debug, Clone, PartialEq)]
-pub struct VarSpec {
-    pub name: String,
-    /// Value reference (1-based position in the table).
-    pub vr: u32,
-    pub var: Var,
-    pub ty: Type,
-    pub causality: Causality,
-    pub variability: Variability,
-    /// `Some` for parameters and inputs; outputs are calculated.
-    pub start: Option<Start>,
-    pub unit: Option<&'static str>,
-    pub display_unit: Option<&'static str>,
-    pub description: String,
-}
-
-/// Unit definitions: (name, SI base-unit exponents kg, m, s, A, K, mol, cd, rad, display units
-/// (name, factor)).
-pub type UnitDef = (&'static str, [i32; 8], &'static [(&'static str, f64)]);
-
-pub const UNITS: &[UnitDef] = &[
-    ("m", [0, 1, 0, 0, 0, 0, 0, 0], &[("um", 1e6), ("mm", 1e3)]),
-    ("m/s", [0, 1, -1, 0, 0, 0, 0, 0], &[]),
-    ("m/s2", [0, 1, -2, 0, 0, 0, 0, 0], &[("g", 1.0 / 9.80665)]),
-    (
-        "rad",
-        [0, 0, 0, 0, 0, 0, 0, 1],
-        &[("deg", 57.29577951308232)],
-    ),
-    (
-        "rad/s",
-        [0, 0, -1, 0, 0, 0, 0, 1],
-        &[("rpm", 9.549296585513721)],
-    ),
-    ("s", [0, 0, 1, 0, 0, 0, 0, 0], &[("ms", 1e3)]),
-    ("1/s", [0, 0, -1, 0, 0, 0, 0, 0], &[]),
-    ("N", [1, 1, -2, 0, 0, 0, 0, 0], &[]),
-    ("N/m", [1, 0, -2, 0, 0, 0, 0, 0], &[("N/um", 1e-6)]),
-    ("N.s/m", [1, 0, -1, 0, 0, 0, 0, 0], &[]),
-    ("N.m", [1, 2, -2, 0, 0, 0, 0, 0], &[]),
-    ("kg.m", [1, 1, 0, 0, 0, 0, 0, 0], &[("g.mm", 1e6)]),
-    ("J", [1, 2, -2, 0, 0, 0, 0, 0], &[]),
-];
-
-/// Log categories: (name, description).
-pub const LOG_CATEGORIES: &[(&str, &str)] = &[
-    ("logStatusError", "errors: a call failed (always logged)"),
-    (
-        "logStatusWarning",
-        "warnings: a call succeeded with a caveat",
-    ),
-    ("logStatusDiscard", "steps refused with fmi2Discard"),
-    ("logEvents", "contact onset and release, refactorisations"),
-    ("logAll", "every category"),
-];
-
-/// Default experiment: start, stop, tolerance-free fixed communication step.
-pub const DEFAULT_STOP_TIME: f64 = 1.0;
-pub const DEFAULT_STEP_SIZE: f64 = 1e-4;
+pub use super::spec::{
+    Axis, BEARINGS, CASING_NODES, Causality, Comp, DEFAULT_STOP_TIME, DISCS, ENUMERATIONS, Fixed,
+    HP_NODES, INTERFACE, Input, LOG_CATEGORIES, LP_NODES, MODEL_IDENTIFIER, Output, Part, Rotor,
+    Sizes, Tunable, Type, UNITS, UnitDef, Var, VarSpec, Variability,
+};
 
 struct Builder {
     vars: Vec<VarSpec>,
@@ -227,14 +35,16 @@ impl Builder {
         ty: Type,
         causality: Causality,
         variability: Variability,
-        start: Option<Start>,
+        start: Option<Value>,
         unit: Option<&'static str>,
         display_unit: Option<&'static str>,
         description: String,
     ) {
-        let vr = self.vars.len() as u32 + 1;
+        let index = self.vars.len();
+        let vr = value_reference(var);
         self.vars.push(VarSpec {
             name,
+            index,
             vr,
             var,
             ty,
@@ -243,6 +53,7 @@ impl Builder {
             start,
             unit,
             display_unit,
+            range: if ty == Type::Real { range(var) } else { None },
             description,
         });
     }
@@ -268,7 +79,7 @@ impl Builder {
             Type::Real,
             Causality::Parameter,
             v,
-            Some(Start::Real(start)),
+            Some(Value::Real(start)),
             unit,
             du,
             d.into(),
@@ -303,8 +114,9 @@ fn axis_name(a: Axis) -> &'static str {
     }
 }
 
-/// The whole table, start values from `g` (the default geometry).
-pub fn table(g: &Geometry) -> Vec<VarSpec> {
+/// The whole table for an interface of these sizes, start values from `g` (the default
+/// geometry; items beyond its sizes start at zero).
+pub fn table(g: &Geometry, sizes: &Sizes) -> Vec<VarSpec> {
     let mut b = Builder { vars: Vec::new() };
     let rub = g.rub.as_ref();
     let r = |f: fn(&super::geometry::RubSpec) -> f64, default: f64| rub.map_or(default, f);
@@ -324,25 +136,25 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
     ] {
         b.push(
             name.into(),
-            Var::Speed(rotor),
+            Var::Input(Input::Speed(rotor)),
             Type::Real,
             Causality::Input,
             Variability::Continuous,
-            Some(Start::Real(0.0)),
+            Some(Value::Real(0.0)),
             Some("rad/s"),
             Some("rpm"),
             what.to_string(),
         );
     }
-    for k in 0..DISCS {
+    for k in 0..sizes.discs {
         let start = g.discs.get(k).map_or(0.0, |d| d.unbalance_kg_m);
         b.push(
             format!("disc[{}].unbalance", k + 1),
-            Var::Unbalance(k),
+            Var::Input(Input::Unbalance(k)),
             Type::Real,
             Causality::Input,
             Variability::Continuous,
-            Some(Start::Real(start)),
+            Some(Value::Real(start)),
             Some("kg.m"),
             None,
             format!(
@@ -356,18 +168,18 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
     // Tunable rub parameters.
     b.push(
         "rub.enabled".into(),
-        Var::RubEnabled,
+        Var::Tunable(Tunable::RubEnabled),
         Type::Boolean,
         Causality::Parameter,
         Variability::Tunable,
-        Some(Start::Boolean(rub.is_some())),
+        Some(Value::Boolean(rub.is_some())),
         None,
         None,
         "rub law between disc 1 and the casing on or off".into(),
     );
     b.param(
         "rub.stiffness",
-        Var::RubStiffness,
+        Var::Tunable(Tunable::RubStiffness),
         true,
         r(|x| x.stiffness_N_per_m, 8e6),
         Some("N/m"),
@@ -376,7 +188,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
     );
     b.param(
         "rub.friction",
-        Var::RubFriction,
+        Var::Tunable(Tunable::RubFriction),
         true,
         r(|x| x.friction_coefficient, 0.3),
         None,
@@ -385,7 +197,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
     );
     b.param(
         "rub.clearance",
-        Var::RubClearance,
+        Var::Tunable(Tunable::RubClearance),
         true,
         r(|x| x.clearance_m, 1e-4),
         Some("m"),
@@ -394,7 +206,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
     );
     b.param(
         "rub.casing_offset_x",
-        Var::RubOffset(Axis::X),
+        Var::Tunable(Tunable::RubOffset(Axis::X)),
         true,
         r(|x| x.casing_offset_x_m, 8e-5),
         Some("m"),
@@ -403,7 +215,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
     );
     b.param(
         "rub.casing_offset_y",
-        Var::RubOffset(Axis::Y),
+        Var::Tunable(Tunable::RubOffset(Axis::Y)),
         true,
         r(|x| x.casing_offset_y_m, 0.0),
         Some("m"),
@@ -412,7 +224,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
     );
     b.param(
         "rub.friction_regularisation",
-        Var::RubRegularisation,
+        Var::Tunable(Tunable::RubRegularisation),
         true,
         r(|x| x.friction_regularisation_m_per_s, 0.01),
         Some("m/s"),
@@ -421,11 +233,11 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
     );
 
     // Fixed structural parameters.
-    for k in 0..DISCS {
+    for k in 0..sizes.discs {
         let start = g.discs.get(k).map_or(0.0, |d| d.unbalance_phase_rad);
         b.param(
             &format!("disc[{}].unbalance_phase", k + 1),
-            Var::UnbalancePhase(k),
+            Var::Fixed(Fixed::UnbalancePhase(k)),
             false,
             start,
             Some("rad"),
@@ -436,7 +248,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
             ),
         );
     }
-    for j in 0..BEARINGS {
+    for j in 0..sizes.bearings {
         let br = g.bearings.get(j);
         let name = br.map_or(String::new(), |x| x.name.clone());
         for a in [Axis::X, Axis::Y] {
@@ -449,7 +261,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
             });
             b.param(
                 &format!("bearing[{}].k{}{}", j + 1, axis_name(a), axis_name(a)),
-                Var::BearingStiffness(j, a),
+                Var::Fixed(Fixed::BearingStiffness(j, a)),
                 false,
                 k,
                 Some("N/m"),
@@ -471,7 +283,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
             });
             b.param(
                 &format!("bearing[{}].c{}{}", j + 1, axis_name(a), axis_name(a)),
-                Var::BearingDamping(j, a),
+                Var::Fixed(Fixed::BearingDamping(j, a)),
                 false,
                 c,
                 Some("N.s/m"),
@@ -482,7 +294,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
     }
     b.param(
         "damping.alpha",
-        Var::RayleighAlpha,
+        Var::Fixed(Fixed::RayleighAlpha),
         false,
         g.damping.rayleigh_alpha_per_s,
         Some("1/s"),
@@ -491,7 +303,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
     );
     b.param(
         "damping.beta",
-        Var::RayleighBeta,
+        Var::Fixed(Fixed::RayleighBeta),
         false,
         g.damping.rayleigh_beta_s,
         Some("s"),
@@ -500,16 +312,16 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
     );
     b.param(
         "solver.step",
-        Var::SolverStep,
+        Var::Fixed(Fixed::SolverStep),
         false,
-        crate_default_step(),
+        DEFAULT_STEP,
         Some("s"),
         Some("ms"),
         "largest internal step of the implicit integrator",
     );
     b.param(
         "solver.hht_alpha",
-        Var::SolverHhtAlpha,
+        Var::Fixed(Fixed::SolverHhtAlpha),
         false,
         0.0,
         None,
@@ -518,33 +330,33 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
     );
     b.push(
         "solver.start_steady".into(),
-        Var::SolverStartSteady,
+        Var::Fixed(Fixed::SolverStartSteady),
         Type::Boolean,
         Causality::Parameter,
         Variability::Fixed,
-        Some(Start::Boolean(false)),
+        Some(Value::Boolean(false)),
         None,
         None,
         "start from the linear steady unbalance response instead of rest".into(),
     );
     b.push(
         "casing.model".into(),
-        Var::CasingModel,
+        Var::Fixed(Fixed::CasingModel),
         Type::Enumeration("CasingModel"),
         Causality::Parameter,
         Variability::Fixed,
-        Some(Start::Integer(1)),
+        Some(Value::Integer(1)),
         None,
         None,
         "casing variant".into(),
     );
     b.push(
         "torsion.boundary".into(),
-        Var::TorsionBoundary,
+        Var::Fixed(Fixed::TorsionBoundary),
         Type::Enumeration("TorsionBoundary"),
         Causality::Parameter,
         Variability::Fixed,
-        Some(Start::Integer(
+        Some(Value::Integer(
             if g.torsion == super::geometry::TorsionBc::FreeFree {
                 2
             } else {
@@ -557,18 +369,21 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
     );
     b.push(
         "model.geometry".into(),
-        Var::Geometry,
+        Var::Fixed(Fixed::Geometry),
         Type::String,
         Causality::Parameter,
         Variability::Fixed,
-        Some(Start::String("default-geometry.json".into())),
+        Some(Value::Str("default-geometry.json".into())),
         None,
         None,
         "geometry file: a name in the FMU's resources/ or an absolute path".into(),
     );
 
     // Outputs.
-    for (part, prefix, nodes) in [(Part::Lp, "lp", LP_NODES), (Part::Hp, "hp", HP_NODES)] {
+    for (part, prefix, nodes) in [
+        (Part::Lp, "lp", sizes.lp_nodes),
+        (Part::Hp, "hp", sizes.hp_nodes),
+    ] {
         for i in 0..nodes {
             for (c, s, unit, du, what) in [
                 (Comp::Ux, "ux", "m", Some("um"), "lateral displacement x"),
@@ -583,7 +398,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
             ] {
                 b.out(
                     format!("{prefix}.node[{}].{s}", i + 1),
-                    Var::Node(part, i, c),
+                    Var::Output(Output::Node(part, i, c)),
                     Some(unit),
                     du,
                     format!("{what} of {prefix} node {}", i + 1),
@@ -591,7 +406,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
             }
         }
     }
-    for i in 0..CASING_NODES {
+    for i in 0..sizes.casing_nodes {
         for (c, s, unit, du, what) in [
             (Comp::Ux, "ux", "m", Some("um"), "displacement x"),
             (Comp::Uy, "uy", "m", Some("um"), "displacement y"),
@@ -600,14 +415,14 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
         ] {
             b.out(
                 format!("casing.node[{}].{s}", i + 1),
-                Var::Node(Part::Casing, i, c),
+                Var::Output(Output::Node(Part::Casing, i, c)),
                 Some(unit),
                 du,
                 format!("casing node {} {what}", i + 1),
             );
         }
     }
-    for k in 0..DISCS {
+    for k in 0..sizes.discs {
         for (c, s, unit, du) in [
             (Comp::Ux, "ux", "m", Some("um")),
             (Comp::Uy, "uy", "m", Some("um")),
@@ -615,7 +430,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
         ] {
             b.out(
                 format!("disc[{}].{s}", k + 1),
-                Var::Disc(k, c),
+                Var::Output(Output::Disc(k, c)),
                 Some(unit),
                 du,
                 format!("disc {} {s}", k + 1),
@@ -624,42 +439,42 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
     }
     b.out(
         "rub.penetration".into(),
-        Var::RubPenetration,
+        Var::Output(Output::RubPenetration),
         Some("m"),
         Some("um"),
         "penetration delta = xi - e - c (0 out of contact)".into(),
     );
     b.out(
         "rub.normal_force".into(),
-        Var::RubNormalForce,
+        Var::Output(Output::RubNormalForce),
         Some("N"),
         None,
         "normal rub force F_N = k_r delta".into(),
     );
     b.out(
         "rub.friction_force".into(),
-        Var::RubFrictionForce,
+        Var::Output(Output::RubFrictionForce),
         Some("N"),
         None,
         "friction force F_T = mu F_N s(v_s), signed like the sliding velocity".into(),
     );
     b.out(
         "rub.disc_fx".into(),
-        Var::RubDiscForce(Axis::X),
+        Var::Output(Output::RubDiscForce(Axis::X)),
         Some("N"),
         None,
         "rub force on disc 1, x".into(),
     );
     b.out(
         "rub.disc_fy".into(),
-        Var::RubDiscForce(Axis::Y),
+        Var::Output(Output::RubDiscForce(Axis::Y)),
         Some("N"),
         None,
         "rub force on disc 1, y".into(),
     );
     b.push(
         "rub.contact".into(),
-        Var::RubContact,
+        Var::Output(Output::RubContact),
         Type::Boolean,
         Causality::Output,
         Variability::Discrete,
@@ -670,16 +485,16 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
     );
     b.out(
         "rub.sliding_velocity".into(),
-        Var::RubSlidingVelocity,
+        Var::Output(Output::RubSlidingVelocity),
         Some("m/s"),
         None,
         "sliding velocity of the disc rim on the casing".into(),
     );
-    for j in 0..BEARINGS {
+    for j in 0..sizes.bearings {
         for a in [Axis::X, Axis::Y] {
             b.out(
                 format!("bearing[{}].f{}", j + 1, axis_name(a)),
-                Var::BearingForce(j, a),
+                Var::Output(Output::BearingForce(j, a)),
                 Some("N"),
                 None,
                 format!(
@@ -693,7 +508,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
     for (rotor, p) in [(Rotor::Lp, "lp"), (Rotor::Hp, "hp")] {
         b.out(
             format!("{p}.rub_torque"),
-            Var::RubTorque(rotor),
+            Var::Output(Output::RubTorque(rotor)),
             Some("N.m"),
             None,
             format!("rub torque about +z on the {p} rotor (negative opposes positive spin)"),
@@ -702,7 +517,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
     for (rotor, p) in [(Rotor::Lp, "lp"), (Rotor::Hp, "hp")] {
         b.out(
             format!("{p}.drive_torque"),
-            Var::DriveTorque(rotor),
+            Var::Output(Output::DriveTorque(rotor)),
             Some("N.m"),
             None,
             format!("reaction torque of the {p} drive clamp about +z (0 for free-free torsion)"),
@@ -711,7 +526,7 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
     for (rotor, p) in [(Rotor::Lp, "lp"), (Rotor::Hp, "hp")] {
         b.out(
             format!("{p}.angle"),
-            Var::Angle(rotor),
+            Var::Output(Output::Angle(rotor)),
             Some("rad"),
             None,
             format!("{p} spool angle, the integral of its speed"),
@@ -719,15 +534,10 @@ pub fn table(g: &Geometry) -> Vec<VarSpec> {
     }
     b.out(
         "model.vibration_energy".into(),
-        Var::VibrationEnergy,
+        Var::Output(Output::VibrationEnergy),
         Some("J"),
         None,
         "kinetic plus strain energy of the vibration, v^T M v / 2 + u^T K u / 2".into(),
     );
     b.vars
-}
-
-/// The default `solver.step` (s), from the convergence study.
-pub const fn crate_default_step() -> f64 {
-    1e-4
 }
