@@ -7,11 +7,10 @@
 //! cargo run --release --example fuzz_seeds
 //! ```
 
-use std::ffi::CString;
 use std::path::Path;
 
 use dual_rotor_casing::fmi2::ffi::*;
-use dual_rotor_casing::fmi2::instance::interface;
+use dual_rotor_casing::fmi2::harness::Fmu;
 use dual_rotor_casing::fmi2::state;
 use dual_rotor_casing::fmi2::*;
 use dual_rotor_casing::model::geometry::DEFAULT_GEOMETRY_JSON;
@@ -19,87 +18,27 @@ use dual_rotor_casing::model::samples::{friswell_5_9_1, friswell_5_9_9};
 use dual_rotor_casing::model::{Geometry, TorsionBc};
 use dual_rotor_casing::vars::GUID;
 
-fn vr(name: &str) -> u32 {
-    interface()
-        .0
-        .iter()
-        .find(|s| s.name == name)
-        .unwrap_or_else(|| panic!("no variable {name}"))
-        .vr
-}
-
-fn ok(what: &str, s: Fmi2Status) {
-    assert_eq!(s, Fmi2Status::Ok, "{what}");
-}
-
-/// The serialized state of `c` now.
-fn serialized(c: Fmi2Component) -> Vec<u8> {
-    let mut st: Fmi2FmuState = std::ptr::null_mut();
-    let mut n = 0;
-    // SAFETY: a live component and valid out-pointers; the state is freed before returning.
-    unsafe {
-        ok("get state", fmi2GetFMUstate(c, &mut st));
-        ok("size", fmi2SerializedFMUstateSize(c, st, &mut n));
-        let mut bytes = vec![0u8; n];
-        ok(
-            "serialize",
-            fmi2SerializeFMUstate(c, st, bytes.as_mut_ptr().cast(), n),
-        );
-        ok("free state", fmi2FreeFMUstate(c, &mut st));
-        bytes
-    }
-}
-
 /// States of the Table 2 case (3000 rev/min, eta = -1.7, rub on, from the linear steady state):
 /// right after instantiation, after initialisation, and in contact.
 fn states() -> Vec<(&'static str, Vec<u8>)> {
-    let cb = Fmi2CallbackFunctions {
-        logger: None,
-        allocate_memory: None,
-        free_memory: None,
-        step_finished: None,
-        component_environment: std::ptr::null_mut(),
-    };
-    let name = CString::new("seeds").unwrap();
-    let guid = CString::new(GUID).unwrap();
-    let w = 3000.0 * std::f64::consts::PI / 30.0;
-    let mut out = Vec::new();
-    // SAFETY: valid strings and callbacks; the component is freed at the end.
-    unsafe {
-        let c = fmi2Instantiate(
-            name.as_ptr(),
-            FMI2_COSIMULATION,
-            guid.as_ptr(),
-            std::ptr::null(),
-            &cb,
-            0,
-            0,
-        );
-        assert!(!c.is_null());
-        let vrs = [vr("lp.speed"), vr("hp.speed")];
-        ok(
-            "speeds",
-            fmi2SetReal(c, vrs.as_ptr(), 2, [w, -1.7 * w].as_ptr()),
-        );
-        let steady = vr("solver.start_steady");
-        ok("steady", fmi2SetBoolean(c, &steady, 1, &FMI2_TRUE));
-        out.push(("ok-instantiated.bin", serialized(c)));
-        ok("setup", fmi2SetupExperiment(c, 0, 0.0, 0.0, 1, 10.0));
-        ok("enter", fmi2EnterInitializationMode(c));
-        ok("exit", fmi2ExitInitializationMode(c));
-        out.push(("ok-initialised.bin", serialized(c)));
-        let contact = vr("rub.contact");
-        let mut t = 0.0;
-        let mut touching = FMI2_FALSE;
-        while touching == FMI2_FALSE {
-            ok("step", fmi2DoStep(c, t, 1e-3, 1));
-            t += 1e-3;
-            ok("contact", fmi2GetBoolean(c, &contact, 1, &mut touching));
-            assert!(t < 1.0, "no contact within 1 s");
+    let f = Fmu::quiet("seeds").with_table2_speeds();
+    assert_eq!(f.set_bool("solver.start_steady", true), Fmi2Status::Ok);
+    let mut out = vec![("ok-instantiated.bin", f.state_bytes())];
+    f.init(0.0, Some(10.0));
+    out.push(("ok-initialised.bin", f.state_bytes()));
+    let mut t = 0.0;
+    loop {
+        // SAFETY: a live component.
+        let st = unsafe { fmi2DoStep(f.c, t, 1e-3, 1) };
+        assert_eq!(st, Fmi2Status::Ok, "step at {t} s");
+        t += 1e-3;
+        let touching = f.get_bool("rub.contact");
+        assert!(t < 1.0, "no contact within 1 s");
+        if touching {
+            break;
         }
-        out.push(("ok-in-contact.bin", serialized(c)));
-        fmi2FreeInstance(c);
     }
+    out.push(("ok-in-contact.bin", f.state_bytes()));
     out
 }
 

@@ -14,13 +14,11 @@
 //! a summary; exits with 1 if the instances differ, a step fails, or VmRSS grows by more than
 //! `--max-growth-kib` (default 4096) between the first report and the end.
 
-use std::ffi::CString;
 use std::time::Instant;
 
 use dual_rotor_casing::fmi2::ffi::*;
-use dual_rotor_casing::fmi2::instance::interface;
-use dual_rotor_casing::fmi2::*;
-use dual_rotor_casing::vars::{GUID, Type};
+use dual_rotor_casing::fmi2::fmi2GetBoolean;
+use dual_rotor_casing::fmi2::harness::{Fmu, reals, vr};
 
 const H: f64 = 1e-3;
 
@@ -66,90 +64,21 @@ fn rss_kib() -> u64 {
         .expect("a VmRSS line")
 }
 
-fn vr(name: &str) -> u32 {
-    interface()
-        .0
-        .iter()
-        .find(|s| s.name == name)
-        .unwrap_or_else(|| panic!("no variable {name}"))
-        .vr
-}
-
-fn ok(what: &str, s: Fmi2Status) {
-    assert_eq!(s, Fmi2Status::Ok, "{what}");
-}
-
-/// An initialised instance of the Table 2 case.
-fn table2(name: &str) -> Fmi2Component {
-    let cb = Fmi2CallbackFunctions {
-        logger: None,
-        allocate_memory: None,
-        free_memory: None,
-        step_finished: None,
-        component_environment: std::ptr::null_mut(),
-    };
-    let name = CString::new(name).unwrap();
-    let guid = CString::new(GUID).unwrap();
-    let w = 3000.0 * std::f64::consts::PI / 30.0;
-    // SAFETY: valid strings, callbacks and arrays.
-    unsafe {
-        let c = fmi2Instantiate(
-            name.as_ptr(),
-            FMI2_COSIMULATION,
-            guid.as_ptr(),
-            std::ptr::null(),
-            &cb,
-            0,
-            0,
-        );
-        assert!(!c.is_null());
-        let speeds = [vr("lp.speed"), vr("hp.speed")];
-        ok(
-            "speeds",
-            fmi2SetReal(c, speeds.as_ptr(), 2, [w, -1.7 * w].as_ptr()),
-        );
-        let flags = [vr("solver.start_steady"), vr("rub.enabled")];
-        ok(
-            "flags",
-            fmi2SetBoolean(c, flags.as_ptr(), 2, [FMI2_TRUE, FMI2_TRUE].as_ptr()),
-        );
-        ok("setup", fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0));
-        ok("enter", fmi2EnterInitializationMode(c));
-        ok("exit", fmi2ExitInitializationMode(c));
-        c
+/// An initialised instance of the Table 2 case, without a logger.
+fn table2(name: &str) -> Fmu {
+    let f = Fmu::quiet(name).with_table2_speeds();
+    for flag in ["solver.start_steady", "rub.enabled"] {
+        assert_eq!(f.set_bool(flag, true), Fmi2Status::Ok, "{flag}");
     }
+    f.init(0.0, None);
+    f
 }
 
-/// Get, serialize, free, deserialize, set and free the state of `c`; the serialized size.
-fn save_and_restore(c: Fmi2Component) -> usize {
-    let mut st: Fmi2FmuState = std::ptr::null_mut();
-    let mut n = 0;
-    // SAFETY: a live component and valid out-pointers.
-    unsafe {
-        ok("get state", fmi2GetFMUstate(c, &mut st));
-        ok("size", fmi2SerializedFMUstateSize(c, st, &mut n));
-        let mut bytes = vec![0u8; n];
-        ok(
-            "serialize",
-            fmi2SerializeFMUstate(c, st, bytes.as_mut_ptr().cast(), n),
-        );
-        ok("free state", fmi2FreeFMUstate(c, &mut st));
-        let mut back: Fmi2FmuState = std::ptr::null_mut();
-        ok(
-            "deserialize",
-            fmi2DeSerializeFMUstate(c, bytes.as_ptr().cast(), n, &mut back),
-        );
-        ok("set state", fmi2SetFMUstate(c, back));
-        ok("free state", fmi2FreeFMUstate(c, &mut back));
-    }
-    n
-}
-
-fn get(c: Fmi2Component, vrs: &[u32], out: &mut [f64]) {
-    // SAFETY: arrays of equal length.
-    ok("get", unsafe {
-        fmi2GetReal(c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr())
-    });
+/// Get, serialize, free, deserialize, set and free the state of `f`; the serialized size.
+fn save_and_restore(f: &Fmu) -> usize {
+    let bytes = f.state_bytes();
+    f.restore_bytes(&bytes);
+    bytes.len()
 }
 
 fn main() {
@@ -160,16 +89,11 @@ fn main() {
             std::process::exit(2);
         }
     };
-    let all: Vec<u32> = interface()
-        .0
-        .iter()
-        .filter(|s| s.ty == Type::Real)
-        .map(|s| s.vr)
-        .collect();
+    let all = reals();
     let key = [vr("disc[1].ux"), vr("rub.normal_force")];
     let contact = vr("rub.contact");
-    let ca = table2("restored");
-    let cb = table2("uninterrupted");
+    let fa = table2("restored");
+    let fb = table2("uninterrupted");
     let steps = (a.seconds / H).round() as u64;
     let save_steps = ((a.save_every / H).round() as u64).max(1);
     let report_steps = ((a.report_every / H).round() as u64).max(1);
@@ -193,18 +117,17 @@ fn main() {
     println!("sim_time_s,wall_s,vmrss_kib,contact_fraction");
     for k in 1..=steps {
         let t = (k - 1) as f64 * H;
-        // SAFETY: live components.
-        let (sa, sb) = unsafe { (fmi2DoStep(ca, t, H, 0), fmi2DoStep(cb, t, H, 0)) };
+        let (sa, sb) = (fa.step(t, H), fb.step(t, H));
         if sa != Fmi2Status::Ok || sb != Fmi2Status::Ok {
             eprintln!("soak: step at t = {t} s returned {sa:?} (A) and {sb:?} (B)");
             std::process::exit(1);
         }
-        get(ca, &key, &mut ka);
-        get(cb, &key, &mut kb);
+        fa.get_into(&key, &mut ka);
+        fb.get_into(&key, &mut kb);
         let mut same = ka.iter().zip(&kb).all(|(x, y)| x.to_bits() == y.to_bits());
         if k % 10 == 0 {
-            get(ca, &all, &mut ya);
-            get(cb, &all, &mut yb);
+            fa.get_into(&all, &mut ya);
+            fb.get_into(&all, &mut yb);
             same &= ya.iter().zip(&yb).all(|(x, y)| x.to_bits() == y.to_bits());
         }
         if !same {
@@ -212,17 +135,16 @@ fn main() {
             first_mismatch.get_or_insert(k as f64 * H);
         }
         let mut touching = FMI2_FALSE;
-        // SAFETY: one value reference, one value.
-        ok("contact", unsafe {
-            fmi2GetBoolean(ca, &contact, 1, &mut touching)
-        });
+        // SAFETY: a live component, one value reference, one value.
+        let st = unsafe { fmi2GetBoolean(fa.c, &contact, 1, &mut touching) };
+        assert_eq!(st, Fmi2Status::Ok, "contact");
         if touching != FMI2_FALSE {
             contact_steps += 1;
             period_contact += 1;
         }
         max_force = max_force.max(ka[1]);
         if k % save_steps == 0 {
-            state_bytes = save_and_restore(ca);
+            state_bytes = save_and_restore(&fa);
             restores += 1;
         }
         if k % report_steps == 0 || k == steps {
@@ -247,11 +169,7 @@ fn main() {
     let first = rss_first.unwrap_or(rss_end);
     let growth = rss_end.saturating_sub(first);
     let wall = start.elapsed().as_secs_f64();
-    // SAFETY: components from fmi2Instantiate, freed once.
-    unsafe {
-        fmi2FreeInstance(ca);
-        fmi2FreeInstance(cb);
-    }
+    drop((fa, fb));
     println!(
         "soak: {:.0} s simulated in {wall:.0} s wall ({:.1}x real time for both instances), \
          {restores} save/restore cycles of {state_bytes} bytes",

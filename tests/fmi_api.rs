@@ -6,8 +6,7 @@ use std::ffi::{CStr, c_char};
 use dual_rotor_casing::fmi2::ffi::*;
 use dual_rotor_casing::fmi2::*;
 
-mod common;
-use common::fmi::{Args, Fmu, Log, W3000, instantiate, logged, vr};
+use dual_rotor_casing::fmi2::harness::{Args, Fmu, Log, W3000, instantiate, logged, vr};
 
 #[test]
 fn platform_and_version() {
@@ -70,9 +69,7 @@ fn instantiate_checks_its_arguments() {
 
 #[test]
 fn lifecycle_and_outputs() {
-    let f = Fmu::new("life");
-    assert_eq!(f.set("lp.speed", W3000), Fmi2Status::Ok);
-    assert_eq!(f.set("hp.speed", -1.7 * W3000), Fmi2Status::Ok);
+    let f = Fmu::table2("life");
     f.init(0.0, Some(0.1));
     for k in 0..100 {
         assert_eq!(f.step(k as f64 * 1e-3, 1e-3), Fmi2Status::Ok);
@@ -213,9 +210,7 @@ fn bad_values_references_and_pointers() {
 
 #[test]
 fn fmu_state_round_trip_continues_exactly() {
-    let f = Fmu::new("roundtrip");
-    f.set("lp.speed", W3000);
-    f.set("hp.speed", -1.7 * W3000);
+    let f = Fmu::table2("roundtrip");
     f.init(0.0, None);
     for k in 0..50 {
         assert_eq!(f.step(k as f64 * 1e-3, 1e-3), Fmi2Status::Ok);
@@ -266,9 +261,7 @@ fn fmu_state_round_trip_continues_exactly() {
 
 #[test]
 fn diverging_step_is_discarded_with_last_successful_time() {
-    let f = Fmu::new("discard");
-    f.set("lp.speed", W3000);
-    f.set("hp.speed", -1.7 * W3000);
+    let f = Fmu::table2("discard");
     f.set("disc[1].unbalance", 1.0);
     f.init(0.0, None);
     let mut status = Fmi2Status::Ok;

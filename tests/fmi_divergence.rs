@@ -3,28 +3,13 @@
 //! last good ones, fmi2LastSuccessfulTime says when that was, and a saved FMU state restores
 //! a usable instance.
 
-mod common;
-
-use common::fmi::{Fmu, W3000, logged, vr};
 use dual_rotor_casing::fmi2::ffi::*;
-use dual_rotor_casing::fmi2::instance::interface;
+use dual_rotor_casing::fmi2::harness::{Fmu, W3000, logged, real_outputs, vr};
 use dual_rotor_casing::fmi2::*;
-use dual_rotor_casing::vars::table::{Causality, Type};
-
-fn real_outputs() -> Vec<u32> {
-    interface()
-        .0
-        .iter()
-        .filter(|s| s.causality == Causality::Output && s.ty == Type::Real)
-        .map(|s| s.vr)
-        .collect()
-}
 
 /// An initialised instance in the Table 2 case (3000 rev/min, eta = -1.7) with `reals` set.
 fn table2(name: &str, reals: &[(&str, f64)], steady: bool) -> Fmu {
-    let f = Fmu::new(name);
-    assert_eq!(f.set("lp.speed", W3000), Fmi2Status::Ok);
-    assert_eq!(f.set("hp.speed", -1.7 * W3000), Fmi2Status::Ok);
+    let f = Fmu::table2(name);
     assert_eq!(f.set_bool("solver.start_steady", steady), Fmi2Status::Ok);
     for (n, v) in reals {
         assert_eq!(f.set(n, *v), Fmi2Status::Ok, "{n}");

@@ -2,13 +2,11 @@
 //! `file:/abs`, `file://localhost/abs`, `%20` for spaces, a trailing slash or none, NULL), a
 //! resources folder without the geometry file, a missing or malformed geometry file.
 
-mod common;
-
 use std::path::{Path, PathBuf};
 
-use common::fmi::{Args, Fmu, W3000, logged};
 use dual_rotor_casing::fmi2::ffi::Fmi2Status;
 use dual_rotor_casing::fmi2::fmi2ExitInitializationMode;
+use dual_rotor_casing::fmi2::harness::{Args, Entry, Fmu, logged};
 use dual_rotor_casing::model::Geometry;
 
 /// A fresh folder `<tmp>/drc resources <tag> <pid>/with space/resources` (spaces on purpose),
@@ -58,9 +56,8 @@ fn start(uri: Option<&str>, geometry: Option<&str>) -> (Fmi2Status, Fmu) {
         name: Some("resources"),
         resources: uri,
         ..Args::default()
-    });
-    assert_eq!(f.set("lp.speed", W3000), Fmi2Status::Ok);
-    assert_eq!(f.set("hp.speed", -1.7 * W3000), Fmi2Status::Ok);
+    })
+    .with_table2_speeds();
     if let Some(g) = geometry {
         assert_eq!(f.set_string("model.geometry", g), Fmi2Status::Ok);
     }
@@ -82,7 +79,7 @@ fn response(f: &Fmu) -> u64 {
     f.get("disc[1].ux").to_bits()
 }
 
-fn run(uri: Option<&str>, geometry: Option<&str>) -> (u64, Vec<common::fmi::Entry>) {
+fn run(uri: Option<&str>, geometry: Option<&str>) -> (u64, Vec<Entry>) {
     let (st, f) = start(uri, geometry);
     assert_eq!(st, Fmi2Status::Ok, "{uri:?} {geometry:?}: {:?}", f.since(0));
     (response(&f), f.since(0))

@@ -1,13 +1,11 @@
 //! Eight instances stepping at once on eight threads give bit-identical results to the same
 //! eight runs done one after another: the FMU keeps no global mutable state.
 
-mod common;
-
 use std::sync::Barrier;
 
-use common::fmi::{Fmu, W3000, vr};
 use dual_rotor_casing::fmi2::ffi::Fmi2Status;
 use dual_rotor_casing::fmi2::fmi2SetRealInputDerivatives;
+use dual_rotor_casing::fmi2::harness::{Fmu, W3000, vr};
 
 /// Communication steps per run (of 1e-3 s, ten internal steps each).
 const STEPS: usize = 300;

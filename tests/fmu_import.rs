@@ -58,8 +58,10 @@ fn load() -> Fmi2Import {
     import
 }
 
-/// The value reference of the Real variable `name`, from the model description.
-fn vr(import: &Fmi2Import, name: &str) -> u32 {
+/// The value reference of the Real variable `name`, from the packed FMU's model description:
+/// the importer's lookup by name, which knows nothing of the crate's own table
+/// (`dual_rotor_casing::vars::by_name`, used by the in-process tests).
+fn imported_vr(import: &Fmi2Import, name: &str) -> u32 {
     let var = import
         .model_description()
         .model_variable_by_name(name)
@@ -88,8 +90,8 @@ const HP_ANGLE: usize = 4;
 impl Vars {
     fn new(import: &Fmi2Import) -> Self {
         Self {
-            lp_speed: vr(import, "lp.speed"),
-            hp_speed: vr(import, "hp.speed"),
+            lp_speed: imported_vr(import, "lp.speed"),
+            hp_speed: imported_vr(import, "hp.speed"),
             outputs: [
                 "disc[1].ux",
                 "disc[1].uy",
@@ -97,7 +99,7 @@ impl Vars {
                 "lp.angle",
                 "hp.angle",
             ]
-            .map(|n| vr(import, n)),
+            .map(|n| imported_vr(import, n)),
         }
     }
 }
@@ -133,7 +135,7 @@ impl Run {
         );
         for &(p, x) in params {
             ok(
-                inst.set_real(&[vr(import, p)], &[x]),
+                inst.set_real(&[imported_vr(import, p)], &[x]),
                 &format!("set_real({p})"),
             );
         }
@@ -472,7 +474,7 @@ fn bad_calls_return_error_status() {
     for (k, (name, x)) in sets.into_iter().enumerate() {
         let mut run = Run::start(&import, &v, &format!("bad_set_{k}"), LP_SPEED);
         is_error(
-            run.inst.set_real(&[vr(&import, name)], &[x]),
+            run.inst.set_real(&[imported_vr(&import, name)], &[x]),
             &format!("set_real({name} = {x}) after initialisation"),
         );
     }

@@ -2,15 +2,13 @@
 //! accepted, `bad-*` rejected, and every input, the crash regressions `crash-*` included, goes
 //! through the same calls as in its fuzz target without a panic or `fmi2Fatal`.
 
-use std::ffi::CString;
 use std::path::{Path, PathBuf};
 
 use dual_rotor_casing::fmi2::ffi::*;
-use dual_rotor_casing::fmi2::instance::interface;
+use dual_rotor_casing::fmi2::harness::{Fmu, reals, vr};
 use dual_rotor_casing::fmi2::state;
 use dual_rotor_casing::fmi2::*;
 use dual_rotor_casing::model::{CasingModel, Geometry, Model, ModelOptions, TorsionBc};
-use dual_rotor_casing::vars::{GUID, Type};
 
 const REGENERATE: &str = "if the interface or the state format changed, regenerate the seeds \
                           with `cargo run --release --example fuzz_seeds`";
@@ -33,50 +31,15 @@ fn corpus(target: &str) -> Vec<(String, Vec<u8>)> {
         .collect()
 }
 
-fn instance() -> Fmi2Component {
-    let cb = Fmi2CallbackFunctions {
-        logger: None,
-        allocate_memory: None,
-        free_memory: None,
-        step_finished: None,
-        component_environment: std::ptr::null_mut(),
-    };
-    let name = CString::new("corpus").unwrap();
-    let guid = CString::new(GUID).unwrap();
-    // SAFETY: valid strings and callbacks.
-    let c = unsafe {
-        fmi2Instantiate(
-            name.as_ptr(),
-            FMI2_COSIMULATION,
-            guid.as_ptr(),
-            std::ptr::null(),
-            &cb,
-            0,
-            0,
-        )
-    };
-    assert!(!c.is_null());
-    c
-}
-
 /// Deserialize, set, step ten internal steps, read every Real: the statuses on the way.
 fn run_state(bytes: &[u8]) -> Vec<Fmi2Status> {
-    let reals: Vec<u32> = interface()
-        .0
-        .iter()
-        .filter(|s| s.ty == Type::Real)
-        .map(|s| s.vr)
-        .collect();
-    let step_vr = interface()
-        .0
-        .iter()
-        .find(|s| s.name == "solver.step")
-        .unwrap()
-        .vr;
-    let c = instance();
+    let reals = reals();
+    let step_vr = vr("solver.step");
+    let f = Fmu::quiet("corpus");
+    let c = f.c;
     let mut statuses = Vec::new();
     let mut st: Fmi2FmuState = std::ptr::null_mut();
-    // SAFETY: valid buffers; the state belongs to `c`; `c` is freed once.
+    // SAFETY: valid buffers; the state belongs to `c`, which `f` frees on drop.
     unsafe {
         let s = fmi2DeSerializeFMUstate(c, bytes.as_ptr().cast(), bytes.len(), &mut st);
         statuses.push(s);
@@ -101,7 +64,6 @@ fn run_state(bytes: &[u8]) -> Vec<Fmi2Status> {
         } else {
             assert!(st.is_null());
         }
-        fmi2FreeInstance(c);
     }
     statuses
 }

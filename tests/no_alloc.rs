@@ -1,13 +1,11 @@
 //! fmi2DoStep allocates nothing once initialised (constant speeds, with and without contact).
 
 use std::alloc::{GlobalAlloc, Layout, System};
-use std::ffi::CString;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 use dual_rotor_casing::fmi2::ffi::*;
-use dual_rotor_casing::fmi2::instance::interface;
+use dual_rotor_casing::fmi2::harness::{Fmu, TABLE2_SPEEDS, vr};
 use dual_rotor_casing::fmi2::*;
-use dual_rotor_casing::vars::GUID;
 
 struct Counting;
 
@@ -41,48 +39,25 @@ unsafe impl GlobalAlloc for Counting {
 #[global_allocator]
 static GLOBAL: Counting = Counting;
 
-fn vr(n: &str) -> u32 {
-    interface().0.iter().find(|s| s.name == n).unwrap().vr
-}
-
-/// An initialised instance with the given spool speeds (rad/s), logging off.
-fn start(name: &str, speeds: [f64; 2]) -> Fmi2Component {
-    let cb = Fmi2CallbackFunctions {
-        logger: None,
-        allocate_memory: None,
-        free_memory: None,
-        step_finished: None,
-        component_environment: std::ptr::null_mut(),
-    };
-    let name = CString::new(name).unwrap();
-    let guid = CString::new(GUID).unwrap();
+/// An initialised instance with the given spool speeds (rad/s), without a logger.
+fn start(name: &str, speeds: [f64; 2]) -> Fmu {
+    let f = Fmu::quiet(name);
+    let vrs = [vr("lp.speed"), vr("hp.speed")];
+    // SAFETY: two value references, two values.
     unsafe {
-        let c = fmi2Instantiate(
-            name.as_ptr(),
-            FMI2_COSIMULATION,
-            guid.as_ptr(),
-            std::ptr::null(),
-            &cb,
-            0,
-            0,
-        );
-        assert!(!c.is_null());
-        let vrs = [vr("lp.speed"), vr("hp.speed")];
         assert_eq!(
-            fmi2SetReal(c, vrs.as_ptr(), 2, speeds.as_ptr()),
+            fmi2SetReal(f.c, vrs.as_ptr(), 2, speeds.as_ptr()),
             Fmi2Status::Ok
         );
-        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), Fmi2Status::Ok);
-        assert_eq!(fmi2EnterInitializationMode(c), Fmi2Status::Ok);
-        assert_eq!(fmi2ExitInitializationMode(c), Fmi2Status::Ok);
-        c
     }
+    f.init(0.0, None);
+    f
 }
 
 #[test]
 fn do_step_does_not_allocate() {
-    let w = 3000.0 * std::f64::consts::PI / 30.0;
-    let c = start("noalloc", [w, -1.7 * w]);
+    let f = start("noalloc", TABLE2_SPEEDS);
+    let c = f.c;
     unsafe {
         let out = [vr("disc[1].ux"), vr("rub.normal_force")];
         let mut vals = [0.0; 2];
@@ -109,7 +84,6 @@ fn do_step_does_not_allocate() {
             "the Table 2 case must rub in this window"
         );
         assert_eq!(after - before, 0, "allocations during 1500 steps");
-        fmi2FreeInstance(c);
     }
 }
 
@@ -118,7 +92,8 @@ fn do_step_does_not_allocate_during_a_run_up() {
     // A ramp crosses many refactorisation thresholds: the factorisations are refactored in
     // place. Speeds ramp through fmi2SetRealInputDerivatives and through fmi2SetReal at every
     // communication point (as a master interpolating an input table does).
-    let c = start("runup", [10.0, -17.0]);
+    let f = start("runup", [10.0, -17.0]);
+    let c = f.c;
     let vrs = [vr("lp.speed"), vr("hp.speed")];
     unsafe {
         let rate = 300.0; // rad/s^2
@@ -165,6 +140,5 @@ fn do_step_does_not_allocate_during_a_run_up() {
             0,
             "allocations during a run-up from 10 to 160 rad/s"
         );
-        fmi2FreeInstance(c);
     }
 }

@@ -14,18 +14,17 @@
 //!
 //! More cases: `PROPTEST_CASES=2000 cargo test --release --test proptest_api`.
 
-mod common;
-
 use std::collections::BTreeMap;
 use std::ffi::{CStr, CString, c_char};
 use std::sync::Mutex;
 
-use common::fmi::{Args, Entry, Fmu, W3000, vr};
 use dual_rotor_casing::fmi2::ffi::*;
-use dual_rotor_casing::fmi2::instance::{Fsm, Value, interface};
+use dual_rotor_casing::fmi2::harness::{self, Args, Entry, Fmu, W3000, real_outputs, vr};
+use dual_rotor_casing::fmi2::instance::{Fsm, Value};
 use dual_rotor_casing::fmi2::state;
 use dual_rotor_casing::fmi2::*;
 use dual_rotor_casing::sim::MIN_STEP;
+use dual_rotor_casing::vars;
 use dual_rotor_casing::vars::table::{Causality, LOG_CATEGORIES, Start, Type, Variability};
 use proptest::prelude::*;
 
@@ -146,9 +145,9 @@ fn real() -> impl Strategy<Value = Real> {
 
 /// Value references: mostly parameters and inputs, also any variable, 0 and unknown ones.
 fn value_reference() -> impl Strategy<Value = u32> {
-    let vars = &interface().0;
-    let n = vars.len() as u32;
-    let settable: Vec<u32> = vars
+    let table = vars::variables();
+    let n = table.len() as u32;
+    let settable: Vec<u32> = table
         .iter()
         .filter(|s| s.causality != Causality::Output)
         .map(|s| s.vr)
@@ -295,7 +294,7 @@ struct Model {
 }
 
 fn spec(v: u32) -> Option<&'static dual_rotor_casing::vars::table::VarSpec> {
-    v.checked_sub(1).and_then(|i| interface().0.get(i as usize))
+    vars::variables().iter().find(|s| s.vr == v)
 }
 
 /// The sane value of a Real variable for a factor in [0.9, 1.1].
@@ -1087,12 +1086,7 @@ impl Runner {
         for k in 0..20 {
             prop_assert_eq!(f.step(k as f64 * 5e-4, 5e-4), Fmi2Status::Ok);
         }
-        let outputs: Vec<u32> = interface()
-            .0
-            .iter()
-            .filter(|s| s.causality == Causality::Output && s.ty == Type::Real)
-            .map(|s| s.vr)
-            .collect();
+        let outputs: Vec<u32> = real_outputs();
         let y = f.get_all(&outputs);
         prop_assert!(y.iter().all(|x| x.is_finite()), "{y:?}");
         prop_assert!(y.iter().any(|x| *x != 0.0));
@@ -1135,8 +1129,8 @@ fn instantiate(bad: u8, resources: u8, logging_on: bool) -> Result<Fmu, TestCase
         _ => None,
     };
     if let Some(a) = bad_args {
-        let log = common::fmi::Log::default();
-        prop_assert!(common::fmi::instantiate(&a, &log).is_null());
+        let log = harness::Log::default();
+        prop_assert!(harness::instantiate(&a, &log).is_null());
         let log = log.into_inner().unwrap();
         prop_assert!(
             log.iter()

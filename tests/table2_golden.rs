@@ -4,22 +4,18 @@
 //! table2-golden.csv`, written with `GOLDEN_RECORD=1 cargo test --release --test
 //! table2_golden`); a restructuring that changes no physics must reproduce them exactly.
 
-mod common;
-
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 
-use common::fmi::{Fmu, W3000};
 use dual_rotor_casing::fmi2::ffi::Fmi2Status;
+use dual_rotor_casing::fmi2::harness::{Fmu, output_names};
 
 const FILE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/table2-golden.csv");
 
 /// (time, name) -> f64 bits of every Real output, and how many of those instants are in contact.
 fn run() -> (BTreeMap<(String, String), u64>, usize) {
-    let names: Vec<String> = common::fmi::output_names();
-    let fmu = Fmu::new("golden");
-    assert_eq!(fmu.set("lp.speed", W3000), Fmi2Status::Ok);
-    assert_eq!(fmu.set("hp.speed", -1.7 * W3000), Fmi2Status::Ok);
+    let names: Vec<String> = output_names();
+    let fmu = Fmu::table2("golden");
     fmu.init(0.0, None);
     let mut out = BTreeMap::new();
     let mut contacts = 0;

@@ -10,33 +10,18 @@
 
 #![no_main]
 
-use std::ffi::CString;
 use std::sync::OnceLock;
 
 use dual_rotor_casing::fmi2::ffi::*;
-use dual_rotor_casing::fmi2::instance::interface;
+use dual_rotor_casing::fmi2::harness::{self, Fmu, vr};
 use dual_rotor_casing::fmi2::state;
 use dual_rotor_casing::fmi2::*;
-use dual_rotor_casing::vars::{GUID, Type};
 use libfuzzer_sys::fuzz_target;
 
 /// Value references of every Real variable, and of `solver.step`.
 fn reals() -> &'static (Vec<u32>, u32) {
     static R: OnceLock<(Vec<u32>, u32)> = OnceLock::new();
-    R.get_or_init(|| {
-        let vars = &interface().0;
-        let all = vars
-            .iter()
-            .filter(|s| s.ty == Type::Real)
-            .map(|s| s.vr)
-            .collect();
-        let step = vars
-            .iter()
-            .find(|s| s.name == "solver.step")
-            .expect("solver.step is a variable")
-            .vr;
-        (all, step)
-    })
+    R.get_or_init(|| (harness::reals(), vr("solver.step")))
 }
 
 fn not_fatal(what: &str, s: Fmi2Status) -> Fmi2Status {
@@ -45,28 +30,9 @@ fn not_fatal(what: &str, s: Fmi2Status) -> Fmi2Status {
 }
 
 fn attempt(bytes: &[u8]) {
-    let callbacks = Fmi2CallbackFunctions {
-        logger: None,
-        allocate_memory: None,
-        free_memory: None,
-        step_finished: None,
-        component_environment: std::ptr::null_mut(),
-    };
-    let name = CString::new("fuzz").unwrap();
-    let guid = CString::new(GUID).unwrap();
-    // SAFETY: valid strings and callbacks; the component is freed below.
-    let c = unsafe {
-        fmi2Instantiate(
-            name.as_ptr(),
-            FMI2_COSIMULATION,
-            guid.as_ptr(),
-            std::ptr::null(),
-            &callbacks,
-            0,
-            0,
-        )
-    };
-    assert!(!c.is_null());
+    // Without a logger; freed on drop.
+    let f = Fmu::quiet("fuzz");
+    let c = f.c;
     let mut st: Fmi2FmuState = std::ptr::null_mut();
     // SAFETY: `bytes` is a valid buffer of its length; `st` receives the state.
     let s = unsafe { fmi2DeSerializeFMUstate(c, bytes.as_ptr().cast(), bytes.len(), &mut st) };
@@ -85,8 +51,6 @@ fn attempt(bytes: &[u8]) {
         }
         _ => assert!(st.is_null(), "a rejected state handed out a pointer"),
     }
-    // SAFETY: `c` came from fmi2Instantiate and is freed once.
-    unsafe { fmi2FreeInstance(c) };
 }
 
 fn step_and_read(c: Fmi2Component, t: f64) {

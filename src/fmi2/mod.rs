@@ -9,6 +9,7 @@
 #![allow(non_snake_case)]
 
 pub mod ffi;
+pub mod harness;
 pub mod instance;
 pub mod state;
 pub mod uri;

@@ -1,3 +1,2 @@
 #![allow(dead_code)]
 pub mod analytic;
-pub mod fmi;
