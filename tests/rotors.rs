@@ -1,22 +1,24 @@
-//! Rotor-level tests: models assembled by `Model::build` and solved by `analysis::modal`,
-//! and one rotor assembled here from the element matrices, against closed-form rotor
-//! solutions (`common::analytic`) and the published examples of Friswell, Penny, Garvey &
-//! Lees, "Dynamics of Rotating Machines", CUP 2010, section 5.9 (numbers as listed in
-//! MODEL.md, "Published validation cases").
+//! Rotor-level tests: models assembled by `Model::build`, and one rotor assembled here from the
+//! element matrices, against closed-form rotor solutions (`common::analytic`) and the published
+//! examples of Friswell, Penny, Garvey & Lees, "Dynamics of Rotating Machines", CUP 2010,
+//! section 5.9 (numbers as listed in MODEL.md, "Published validation cases"). The eigenvalues,
+//! whirl directions and mode types come from the tests' own modal analysis
+//! (`common::eigen`: a general eigen-decomposition of the first-order state matrix built from
+//! the assembled M, C, G and K), not from the library's `analysis::modal`.
 //!
 //! All these cases are undamped, so every eigenvalue is +-i omega and |lambda| (the undamped
 //! natural frequency) equals the damped one; the comparisons use |lambda|.
 
 mod common;
 use common::analytic::*;
+use common::eigen::{Mode, ModeType, Speeds, Whirl, modes, quadratic_eigen};
 
-use dual_rotor_casing::analysis::modal::{Mode, ModeType, Speeds, Whirl, modes};
 use dual_rotor_casing::fe::{BeamElement, Material, RigidDisc, Section};
 use dual_rotor_casing::model::samples::{
     bearing_to_ground, disc, friswell_5_9_1, friswell_5_9_9, single_rotor,
 };
 use dual_rotor_casing::model::{Geometry, Model, ModelOptions};
-use faer::{Mat, Side, c64};
+use faer::{Mat, c64};
 
 // ---------------------------------------------------------------------------
 // Helpers
@@ -307,58 +309,6 @@ fn rigid_rotor_on_a_flexible_shaft() {
 // Overhung disc on a cantilever, assembled from the element matrices
 // ---------------------------------------------------------------------------
 
-/// Eigenpairs (lambda, displacement shape) with Im(lambda) > 0, ascending in |lambda|, of
-/// M q'' + Omega G q' + K q = 0. M = L L^T; with q = L^-T p the state x = [p, p' / s]
-/// (s^2 the largest diagonal entry of L^-1 K L^-T) gives the balanced first-order matrix
-/// A = [[0, s I], [-Ks / s, -Omega Gs]], whose eigenvalues are those of the quadratic problem.
-fn quadratic_eigen(m: &Mat<f64>, g: &Mat<f64>, k: &Mat<f64>, omega: f64) -> Vec<(c64, Vec<c64>)> {
-    let n = m.nrows();
-    let llt = m.llt(Side::Lower).expect("M positive definite");
-    let l = llt.L();
-    let congruence = |a: &Mat<f64>| {
-        let mut x = a.clone();
-        l.solve_lower_triangular_in_place(x.as_mut());
-        let mut y = x.transpose().to_owned();
-        l.solve_lower_triangular_in_place(y.as_mut());
-        y.transpose().to_owned()
-    };
-    let ks = congruence(k);
-    let gs = congruence(g);
-    let s = (0..n).map(|i| ks[(i, i)]).fold(0.0_f64, f64::max).sqrt();
-    let a = Mat::from_fn(2 * n, 2 * n, |i, j| match (i < n, j < n) {
-        (true, true) => 0.0,
-        (true, false) => {
-            if j - n == i {
-                s
-            } else {
-                0.0
-            }
-        }
-        (false, true) => -ks[(i - n, j)] / s,
-        (false, false) => -omega * gs[(i - n, j - n)],
-    });
-    let evd = a.eigen().expect("eigen solver converges");
-    let values = evd.S().column_vector();
-    let vectors = evd.U();
-    let mut out = Vec::new();
-    for j in 0..2 * n {
-        let lambda = values[j];
-        if lambda.im <= 1e-9 * lambda.norm() {
-            continue;
-        }
-        let mut re = Mat::from_fn(n, 1, |i, _| vectors[(i, j)].re);
-        let mut im = Mat::from_fn(n, 1, |i, _| vectors[(i, j)].im);
-        l.transpose().solve_upper_triangular_in_place(re.as_mut());
-        l.transpose().solve_upper_triangular_in_place(im.as_mut());
-        out.push((
-            lambda,
-            (0..n).map(|i| c64::new(re[(i, 0)], im[(i, 0)])).collect(),
-        ));
-    }
-    out.sort_by(|x, y| x.0.norm().total_cmp(&y.0.norm()));
-    out
-}
-
 /// Whirl direction of a shape on lateral DOFs [ux, uy, rx, ry] per node: with
 /// x(t) = Re(phi e^{i w t}), w > 0, an orbit turns about +z (forward for spin about +z) when
 /// Im(conj(ux) uy) < 0 (ux = cos w t, uy = sin w t has phi = (1, -i)). Summed over nodes.
@@ -452,7 +402,8 @@ fn overhung_disc_on_cantilever_whirl_frequencies() {
             omega,
         );
         assert_eq!((back.len(), fwd.len()), (2, 2));
-        let pairs = quadratic_eigen(&m, &g, &k, omega);
+        let d = Mat::from_fn(g.nrows(), g.ncols(), |i, j| omega * g[(i, j)]);
+        let pairs = quadratic_eigen(&m, &d, &k);
         let lowest = &pairs[..4];
         // Everything else is a mode of the (nearly massless) shaft, far above.
         assert!(pairs[4].0.norm() > 100.0 * fwd[1].max(back[1]));

@@ -1,2 +1,3 @@
 #![allow(dead_code)]
 pub mod analytic;
+pub mod eigen;
