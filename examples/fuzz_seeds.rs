@@ -1,6 +1,6 @@
 //! Writes the seed corpora of the fuzz targets (`fuzz/corpus/<target>/`): FMU states serialized
 //! by the FMU itself at three points of the Table 2 run, damaged copies of them, and geometry
-//! files. Files named `ok-*` must be accepted and `bad-*` rejected (`tests/fuzz_corpus.rs`
+//! files. Files named `ok-*` must be accepted and `bad-*` rejected (`tests/fmi/fuzz_corpus.rs`
 //! checks both). Rerun after a change of the interface (the GUID) or of the state format:
 //!
 //! ```sh

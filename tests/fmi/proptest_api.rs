@@ -12,7 +12,7 @@
 //! stiffness, a missing geometry file, a crafted FMU state): from then on initialisation and
 //! steps may also fail, but only with a logged fmi2Error or fmi2Discard.
 //!
-//! More cases: `PROPTEST_CASES=2000 cargo test --release --test proptest_api`.
+//! More cases: `PROPTEST_CASES=2000 cargo test --release --test fmi proptest_api`.
 
 use std::collections::BTreeMap;
 use std::ffi::{CStr, CString, c_char};

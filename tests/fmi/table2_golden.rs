@@ -1,8 +1,8 @@
-//! The Table 2 case's outputs pinned bit for bit: every Real output of the FMU, by name, at
-//! 0.05 s intervals over 0.4 s (contact included), through the C API. The expected bits were
-//! recorded before the code was restructured into its current layers (`tests/data/
-//! table2-golden.csv`, written with `GOLDEN_RECORD=1 cargo test --release --test
-//! table2_golden`); a restructuring that changes no physics must reproduce them exactly.
+//! The Table 2 case's outputs pinned bit for bit: every Real output of the FMU, by name, every
+//! 20 ms over 0.6 s (contact included), through the C API. The expected bits were recorded
+//! before the code was restructured into its current layers (`tests/data/table2-golden.csv`,
+//! written with `GOLDEN_RECORD=1 cargo test --release --test fmi table2_golden`); a
+//! restructuring that changes no physics must reproduce them exactly.
 
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
