@@ -11,6 +11,7 @@ pub mod errors;
 mod exports;
 pub mod ffi;
 pub mod fsm;
+pub mod harness;
 pub mod instance;
 pub mod logger;
 mod persist;

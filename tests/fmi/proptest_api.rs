@@ -12,23 +12,21 @@
 //! stiffness, a missing geometry file, a crafted FMU state): from then on initialisation and
 //! steps may also fail, but only with a logged fmi2Error or fmi2Discard.
 //!
-//! More cases: `PROPTEST_CASES=2000 cargo test --release --test proptest_api`.
-
-mod common;
+//! More cases: `PROPTEST_CASES=2000 cargo test --release --test fmi proptest_api`.
 
 use std::collections::BTreeMap;
 use std::ffi::{CStr, CString, c_char};
 use std::sync::Mutex;
 
-use common::fmi::{Args, Entry, Fmu, W3000, vr};
 use dual_rotor_casing::fmi2::ffi::*;
 use dual_rotor_casing::fmi2::fsm::Fsm;
+use dual_rotor_casing::fmi2::harness::{self, Args, Entry, Fmu, W3000, real_outputs, vr};
 use dual_rotor_casing::fmi2::state::{self, Run};
 use dual_rotor_casing::fmi2::*;
 use dual_rotor_casing::sim::MIN_STEP;
+use dual_rotor_casing::vars;
 use dual_rotor_casing::vars::Value;
 use dual_rotor_casing::vars::table::{Causality, LOG_CATEGORIES, Type, Variability};
-use dual_rotor_casing::vars::variables;
 use proptest::prelude::*;
 
 /// Cases per run unless PROPTEST_CASES says otherwise.
@@ -148,10 +146,10 @@ fn real() -> impl Strategy<Value = Real> {
 
 /// Value references: mostly parameters and inputs, also any variable, 0 and unknown ones.
 fn value_reference() -> impl Strategy<Value = u32> {
-    let vars = variables();
-    let all: Vec<u32> = vars.iter().map(|s| s.vr).collect();
+    let table = vars::variables();
+    let all: Vec<u32> = table.iter().map(|s| s.vr).collect();
     let max = all.iter().copied().max().unwrap_or(0);
-    let settable: Vec<u32> = vars
+    let settable: Vec<u32> = table
         .iter()
         .filter(|s| s.causality != Causality::Output)
         .map(|s| s.vr)
@@ -300,7 +298,7 @@ struct Model {
 }
 
 fn spec(v: u32) -> Option<&'static dual_rotor_casing::vars::table::VarSpec> {
-    dual_rotor_casing::vars::by_vr(v)
+    vars::by_vr(v)
 }
 
 /// The sane value of a Real variable for a factor in [0.9, 1.1].
@@ -1099,11 +1097,7 @@ impl Runner {
         for k in 0..20 {
             prop_assert_eq!(f.step(k as f64 * 5e-4, 5e-4), Fmi2Status::Ok);
         }
-        let outputs: Vec<u32> = variables()
-            .iter()
-            .filter(|s| s.causality == Causality::Output && s.ty == Type::Real)
-            .map(|s| s.vr)
-            .collect();
+        let outputs: Vec<u32> = real_outputs();
         let y = f.get_all(&outputs);
         prop_assert!(y.iter().all(|x| x.is_finite()), "{y:?}");
         prop_assert!(y.iter().any(|x| *x != 0.0));
@@ -1146,8 +1140,8 @@ fn instantiate(bad: u8, resources: u8, logging_on: bool) -> Result<Fmu, TestCase
         _ => None,
     };
     if let Some(a) = bad_args {
-        let log = common::fmi::Log::default();
-        prop_assert!(common::fmi::instantiate(&a, &log).is_null());
+        let log = harness::Log::default();
+        prop_assert!(harness::instantiate(&a, &log).is_null());
         let log = log.into_inner().unwrap();
         prop_assert!(
             log.iter()

@@ -4,10 +4,8 @@
 //! - fmi2GetFMUstate in the error state (the state would restore the error);
 //! - serialized states whose last successful time differs from their time.
 
-mod common;
-
-use common::fmi::{Fmu, W3000, logged};
 use dual_rotor_casing::fmi2::ffi::{Fmi2FmuState, Fmi2Status};
+use dual_rotor_casing::fmi2::harness::{Fmu, W3000, logged};
 use dual_rotor_casing::fmi2::{fmi2GetFMUstate, state};
 use dual_rotor_casing::vars::value::Number;
 use dual_rotor_casing::vars::{Causality, Type, variables};
