@@ -239,6 +239,10 @@ impl NonlinearElement for RubElement {
         let local = |v: &[f64]| Vec5::from_fn(|j, _| v.get(j).copied().unwrap_or(0.0));
         let spin = ctx.omega.get(self.at.spool).copied().unwrap_or(0.0);
         let g = self.law.evaluate(&local(x.q), &local(x.qd), spin);
+        self.last = g;
+        if !g.in_contact {
+            return false;
+        }
         for (dst, src) in [
             (&mut *out.force, g.force.as_slice()),
             (&mut *out.stiffness, g.stiffness.as_slice()),
@@ -248,8 +252,7 @@ impl NonlinearElement for RubElement {
                 *d = *s;
             }
         }
-        self.last = g;
-        g.in_contact
+        true
     }
 
     fn check(&self) -> Result<(), OutOfRange> {

@@ -2,18 +2,20 @@
 //! No FFI here; the FMU and the tests drive it the same way.
 //!
 //! Time stepping: a communication step H is split into `n = ceil(H / step)` equal sub-steps of
-//! the HHT-alpha integrator ([`crate::solver`]). The rub acts on five contact DOFs (disc 1's
-//! ux, uy, rz and the casing node's ux, uy); with the linear part condensed on them, a sub-step is
-//! two dense products plus a 5 x 5 Newton iteration with the law's exact tangent.
+//! the HHT-alpha integrator ([`crate::solver::Integrator`]). The rub acts on five contact DOFs
+//! (the rub disc's ux, uy, rz and the casing node's ux, uy) as a nonlinear element of the
+//! integrator ([`crate::contact::RubElement`]); with the linear part condensed on them, a
+//! sub-step is two banded solves plus a 5 x 5 Newton iteration with the law's exact tangent.
 //!
-//! The simulation is the one owner of time, the inputs ([`inputs`]) and the rub settings. When
-//! an input or a rub setting is set, the loads, contact forces and accelerations restart at the
-//! current time from `M a = B p - D v - K u` before the next step (inputs are held from the
+//! The simulation is the one owner of time, the inputs and the rub settings. When an input or
+//! a rub setting is set, the loads, contact forces and accelerations restart at the current
+//! time from `M a = B p - D v - K u` before the next step (inputs are held from the
 //! communication point on, so forces and accelerations jump there).
 //!
-//! Files: [`config`] (what is fixed at the build), [`inputs`] (inputs and rub settings, their
-//! ranges and ramps), [`loads`] (the load columns B and the unbalance loads), [`state`],
-//! [`outputs`] (what is reported), [`snapshot`] (the state as numbers), [`error`].
+//! Files: `config` (what is fixed at the build), `inputs` (inputs and rub settings, their
+//! ranges and ramps), `loads` (the load columns B and the unbalance loads), `state`, `outputs`
+//! (what is reported), `snapshot` (the state as numbers), `error`, `limits` (the ranges, shared
+//! with the variable table).
 
 mod config;
 mod error;

@@ -21,20 +21,51 @@
 //!
 //! The tests pin these bit for bit against nalgebra on random matrices of orders 1 to 20.
 
+/// Run `$f(n)` with n as a constant for the small orders the iteration meets (the contact's
+/// five coordinates, the unbalance coupling's three), so that the compiler unrolls that copy
+/// of the kernel; the operations and their order are the same in every copy.
+macro_rules! sized {
+    ($n:expr, $f:expr) => {{
+        let mut f = $f;
+        match $n {
+            1 => f(1),
+            2 => f(2),
+            3 => f(3),
+            4 => f(4),
+            5 => f(5),
+            6 => f(6),
+            7 => f(7),
+            8 => f(8),
+            n => f(n),
+        }
+    }};
+}
+
 /// `y = A x` for A with `y.len()` rows and `x.len()` columns, column-major.
+#[inline]
 pub fn gemv(y: &mut [f64], a: &[f64], x: &[f64]) {
-    let rows = y.len();
+    let (rows, cols) = (y.len(), x.len());
+    if rows == cols {
+        sized!(rows, |n| gemv_sized(y, a, x, n, n))
+    } else {
+        gemv_sized(y, a, x, rows, cols)
+    }
+}
+
+#[inline(always)]
+fn gemv_sized(y: &mut [f64], a: &[f64], x: &[f64], rows: usize, cols: usize) {
+    let (y, a, x) = (&mut y[..rows], &a[..rows * cols], &x[..cols]);
     let Some((&x0, rest)) = x.split_first() else {
         y.fill(0.0);
         return;
     };
-    for (yi, ai) in y.iter_mut().zip(&a[..rows]) {
-        *yi = ai * x0;
+    for i in 0..rows {
+        y[i] = a[i] * x0;
     }
     for (j, &xj) in rest.iter().enumerate() {
         let col = &a[(j + 1) * rows..(j + 2) * rows];
-        for (yi, ai) in y.iter_mut().zip(col) {
-            *yi += ai * xj;
+        for i in 0..rows {
+            y[i] += col[i] * xj;
         }
     }
 }
@@ -49,12 +80,29 @@ pub fn gemm(c: &mut [f64], a: &[f64], rows: usize, inner: usize, b: &[f64]) {
         c.fill(0.0);
         return;
     }
-    for (cj, bj) in c.chunks_exact_mut(rows).zip(b.chunks_exact(inner)) {
-        gemv(cj, a, bj);
+    let cols = c.len() / rows;
+    if rows == inner && rows == cols {
+        sized!(rows, |n| gemm_sized(c, a, b, n, n, n))
+    } else {
+        gemm_sized(c, a, b, rows, inner, cols)
+    }
+}
+
+#[inline(always)]
+fn gemm_sized(c: &mut [f64], a: &[f64], b: &[f64], rows: usize, inner: usize, cols: usize) {
+    for j in 0..cols {
+        gemv_sized(
+            &mut c[j * rows..(j + 1) * rows],
+            a,
+            &b[j * inner..(j + 1) * inner],
+            rows,
+            inner,
+        );
     }
 }
 
 /// The Euclidean norm `|x|`.
+#[inline]
 pub fn norm(x: &[f64]) -> f64 {
     let sq = |v: f64| v * v;
     let s = match *x {
@@ -91,39 +139,49 @@ pub fn norm(x: &[f64]) -> f64 {
 /// Factor the n x n column-major matrix `a` in place into `P A = L U` (L unit lower, below
 /// the diagonal; U on and above it); `swaps[k]` is the row swapped with row k at step k.
 pub fn lu_in_place(a: &mut [f64], n: usize, swaps: &mut [usize]) {
+    sized!(n, |n| lu_sized(a, n, swaps))
+}
+
+#[inline(always)]
+fn lu_sized(a: &mut [f64], n: usize, swaps: &mut [usize]) {
+    let (a, swaps) = (&mut a[..n * n], &mut swaps[..n]);
     for k in 0..n {
-        let col = k * n;
+        // Columns 0..=k, and the trailing ones.
+        let (done, rest) = a.split_at_mut((k + 1) * n);
+        let col = &done[k * n..];
         let mut piv = k;
-        let mut largest = a[col + k].abs();
-        for r in k + 1..n {
-            let v = a[col + r].abs();
+        let mut largest = col[k].abs();
+        for (r, v) in col.iter().enumerate().skip(k + 1) {
+            let v = v.abs();
             if v > largest {
                 largest = v;
                 piv = r;
             }
         }
         swaps[k] = k;
-        let pivot = a[col + piv];
+        let pivot = col[piv];
         if pivot == 0.0 {
             continue;
         }
         if piv != k {
             swaps[k] = piv;
-            for c in 0..=k {
-                a.swap(c * n + k, c * n + piv);
+            for c in done.chunks_exact_mut(n) {
+                c.swap(k, piv);
             }
         }
         let inv = 1.0 / pivot;
-        for r in k + 1..n {
-            a[col + r] *= inv;
+        let l = &mut done[k * n + k + 1..];
+        for v in l.iter_mut() {
+            *v *= inv;
         }
-        for c in k + 1..n {
+        let l = &done[k * n + k + 1..];
+        for c in rest.chunks_exact_mut(n) {
             if piv != k {
-                a.swap(c * n + k, c * n + piv);
+                c.swap(k, piv);
             }
-            let u = a[c * n + k];
-            for r in k + 1..n {
-                a[c * n + r] += -u * a[col + r];
+            let u = c[k];
+            for (x, li) in c[k + 1..].iter_mut().zip(l) {
+                *x += -u * li;
             }
         }
     }
@@ -137,7 +195,13 @@ pub struct ZeroPivot {
 
 /// Solve `A x = b` in place with the factors of [`lu_in_place`].
 pub fn lu_solve(lu: &[f64], n: usize, swaps: &[usize], b: &mut [f64]) -> Result<(), ZeroPivot> {
-    for (k, &s) in swaps.iter().enumerate().take(n) {
+    sized!(n, |n| lu_solve_sized(lu, n, swaps, b))
+}
+
+#[inline(always)]
+fn lu_solve_sized(lu: &[f64], n: usize, swaps: &[usize], b: &mut [f64]) -> Result<(), ZeroPivot> {
+    let (lu, swaps, b) = (&lu[..n * n], &swaps[..n], &mut b[..n]);
+    for (k, &s) in swaps.iter().enumerate() {
         if s != k {
             b.swap(k, s);
         }

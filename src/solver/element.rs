@@ -35,7 +35,7 @@ pub struct LocalMotion<'a> {
 }
 
 /// Where an element writes its forces and tangent for n local coordinates. Every entry arrives
-/// zeroed; the matrices are n x n, column-major.
+/// zeroed; the matrices are n x n, column-major. An element that does not act leaves it so.
 #[derive(Debug)]
 pub struct ElementResponse<'a> {
     /// Generalised forces g on the local coordinates.
@@ -66,7 +66,8 @@ pub trait NonlinearElement {
     fn load_columns(&self) -> Range<usize>;
 
     /// Write the forces and the tangent at `x` into `out`; `true` if the element acts there
-    /// (its force may be nonzero: a rub in contact). The element keeps what it reports of its
+    /// (its force may be nonzero: a rub in contact). One that does not act has zero force and
+    /// tangent there and leaves `out` untouched. The element keeps what it reports of its
     /// last evaluation; after a converged step that is the accepted state.
     fn evaluate(
         &mut self,

@@ -12,8 +12,9 @@
 //! from the elements' exact tangents, and a backtracking line search (halving the step while
 //! |r| does not decrease, down to 1e-3) since the laws are only piecewise smooth (contact
 //! onset). The iteration starts from the linear prediction plus the last step's forces; when
-//! no element acts there and none acted at the start of the step, from the linear prediction.
-//! It stops when `|r| <= 1e-12 + 1e-10 |z|`.
+//! no element acts there and none acted at the start of the step, from the linear prediction
+//! (directly, when the last step's forces are zero: then the step is linear unless an element
+//! acts there). It stops when `|r| <= 1e-12 + 1e-10 |z|`.
 //!
 //! The union and every gathered matrix live in buffers sized when the integrator is built:
 //! an iteration allocates nothing.
@@ -41,6 +42,8 @@ pub enum NewtonError {
 /// The union of the elements' free DOFs and where each element's coordinates sit in it.
 #[derive(Debug, Clone, Default)]
 struct Union {
+    /// The elements' DOF lists, concatenated, as given (to tell whether a set is the same).
+    given: Vec<Option<usize>>,
     /// Free DOF of each condensed unknown, in order of first appearance.
     dofs: Vec<usize>,
     /// Position in `dofs` of each element's local coordinates, concatenated.
@@ -54,6 +57,23 @@ struct Union {
 }
 
 impl Union {
+    /// Whether the union was built for these elements.
+    fn same<'e>(&self, elements: impl Iterator<Item = &'e dyn NonlinearElement>) -> bool {
+        let mut count = 0;
+        for (e, el) in elements.enumerate() {
+            let at = self.starts.get(e..e + 2);
+            let (Some(&[a, b]), Some(&col)) = (at, self.columns.get(e)) else {
+                return false;
+            };
+            let c = el.load_columns();
+            if c.start != col || c.len() != b - a || el.dofs() != &self.given[a..b] {
+                return false;
+            }
+            count += 1;
+        }
+        count == self.columns.len()
+    }
+
     /// The union for these elements in a system of n DOFs and `cols` load columns.
     fn build<'e>(
         &mut self,
@@ -61,6 +81,7 @@ impl Union {
         n: usize,
         cols: usize,
     ) -> Result<(), NewtonError> {
+        self.given.clear();
         self.dofs.clear();
         self.local.clear();
         self.starts.clear();
@@ -74,6 +95,7 @@ impl Union {
             if c.len() != dofs.len() || c.end > cols || dofs.iter().flatten().any(|&i| i >= n) {
                 return Err(NewtonError::BadElement { element: e });
             }
+            self.given.extend_from_slice(dofs);
             for d in dofs {
                 let at = d.map(|i| match self.dofs.iter().position(|&x| x == i) {
                     Some(p) => p,
@@ -115,6 +137,8 @@ struct Responses {
     stiffness: Vec<f64>,
     damping: Vec<f64>,
     mass: Vec<f64>,
+    /// Whether an element's buffers may hold nonzeros (it acted at its last evaluation).
+    dirty: Vec<bool>,
 }
 
 /// What the iteration needs from the linear part of the step.
@@ -175,14 +199,17 @@ impl Condensed {
         Ok(c)
     }
 
-    /// Lay the buffers out for these elements; allocates only if they need more room than
-    /// any set before.
+    /// Lay the buffers out for these elements (nothing to do for the same set as before);
+    /// allocates only if they need more room than any set before.
     fn prepare<'e>(
         &mut self,
-        elements: impl Iterator<Item = &'e dyn NonlinearElement>,
+        elements: impl Iterator<Item = &'e dyn NonlinearElement> + Clone,
         n: usize,
         cols: usize,
     ) -> Result<(), NewtonError> {
+        if self.union.same(elements.clone()) {
+            return Ok(());
+        }
         self.union.build(elements, n, cols)?;
         let m = self.union.dofs.len();
         let local = self.union.local.len();
@@ -213,6 +240,8 @@ impl Condensed {
         for v in [&mut ev.stiffness, &mut ev.damping, &mut ev.mass] {
             v.resize(blocks, 0.0);
         }
+        ev.dirty.clear();
+        ev.dirty.resize(self.union.elements(), true);
         self.p.resize(m * local, 0.0);
         self.tangent.resize(widest * widest, 0.0);
         self.tg.resize(widest * m, 0.0);
@@ -247,38 +276,46 @@ impl Condensed {
             self.ut[u] = lin.ut[i];
             self.vt[u] = lin.vt[i];
         }
-        for e in 0..self.union.elements() {
-            for (j, k) in self.union.coords(e).enumerate() {
-                let pb = lin.pb.col_as_slice(self.union.columns[e] + j);
-                let col = &mut self.p[k * m..(k + 1) * m];
-                for (pu, &i) in col.iter_mut().zip(&self.union.dofs) {
-                    *pu = pb[i] * lin.a1;
+        let forces_before = (0..self.union.elements()).any(|e| {
+            let col0 = self.union.columns[e];
+            let k = self.union.coords(e).len();
+            lin.p0[col0..col0 + k].iter().any(|&g| g != 0.0)
+        });
+        if !forces_before && !lin.acted {
+            // Nothing acted: the start is the linear prediction, and if no element acts there
+            // either, the linear step stands (the residual is exactly zero).
+            self.z.copy_from_slice(&self.z_lin);
+            if !self.evaluate(false, lin, ctx, elements) {
+                return Ok(());
+            }
+            self.gather_p(lin);
+            self.residual(false);
+        } else {
+            // Start from the linear prediction plus the last step's forces.
+            self.gather_p(lin);
+            self.z.copy_from_slice(&self.z_lin);
+            for e in 0..self.union.elements() {
+                let c = self.union.coords(e);
+                let col0 = self.union.columns[e];
+                let prev = &lin.p0[col0..col0 + c.len()];
+                gemv(&mut self.y, &self.p[c.start * m..c.end * m], prev);
+                for (z, y) in self.z.iter_mut().zip(&self.y) {
+                    *z += y;
                 }
             }
-        }
-        // Start from the linear prediction plus the last step's forces.
-        self.z.copy_from_slice(&self.z_lin);
-        for e in 0..self.union.elements() {
-            let c = self.union.coords(e);
-            let col0 = self.union.columns[e];
-            let prev = &lin.p0[col0..col0 + c.len()];
-            gemv(&mut self.y, &self.p[c.start * m..c.end * m], prev);
-            for (z, y) in self.z.iter_mut().zip(&self.y) {
-                *z += y;
+            let acts = self.evaluate(false, lin, ctx, elements);
+            self.residual(false);
+            if !acts && !lin.acted {
+                // No element acts: the linear step stands if it stays so.
+                self.z.copy_from_slice(&self.z_lin);
+                self.evaluate(false, lin, ctx, elements);
+                self.residual(false);
             }
         }
-        let acts = self.evaluate(false, lin, ctx, elements);
-        self.residual(false);
-        if !acts && !lin.acted {
-            // No element acts: the linear step stands if it stays so.
-            self.z.copy_from_slice(&self.z_lin);
-            self.evaluate(false, lin, ctx, elements);
-            self.residual(false);
-        }
         let mut it = 0;
-        while norm(&self.r) > 1e-12 + 1e-10 * norm(&self.z) {
+        let mut residual = norm(&self.r);
+        while residual > 1e-12 + 1e-10 * norm(&self.z) {
             it += 1;
-            let residual = norm(&self.r);
             if it > NEWTON_MAX_ITER || !residual.is_finite() {
                 return Err(NewtonError::Diverged {
                     iterations: it - 1,
@@ -304,15 +341,31 @@ impl Condensed {
                 }
                 self.evaluate(true, lin, ctx, elements);
                 self.residual(true);
-                if norm(&self.rn) < norm(&self.r) || lambda < 1e-3 {
+                let trial = norm(&self.rn);
+                if trial < residual || lambda < 1e-3 {
                     std::mem::swap(&mut self.z, &mut self.zn);
                     std::mem::swap(&mut self.r, &mut self.rn);
+                    residual = trial;
                     break;
                 }
                 lambda *= 0.5;
             }
         }
         Ok(())
+    }
+
+    /// `P_e = (1 + alpha) (S^-1 B_e)[c, :]` side by side.
+    fn gather_p(&mut self, lin: &Linear<'_>) {
+        let m = self.union.dofs.len();
+        for e in 0..self.union.elements() {
+            for (j, k) in self.union.coords(e).enumerate() {
+                let pb = lin.pb.col_as_slice(self.union.columns[e] + j);
+                let col = &mut self.p[k * m..(k + 1) * m];
+                for (pu, &i) in col.iter_mut().zip(&self.union.dofs) {
+                    *pu = pb[i] * lin.a1;
+                }
+            }
+        }
     }
 
     /// Evaluate every element at z (or at the trial point zn); `true` if one acts.
@@ -344,11 +397,13 @@ impl Condensed {
                 ev.q[k] = at.map_or(0.0, |u| z[u]);
                 ev.qd[k] = at.map_or(0.0, |u| self.qd[u]);
                 ev.qdd[k] = at.map_or(0.0, |u| self.qdd[u]);
-                ev.force[k] = 0.0;
             }
             let b = self.union.block(e);
-            for v in [&mut ev.stiffness, &mut ev.damping, &mut ev.mass] {
-                v[b.clone()].fill(0.0);
+            if ev.dirty[e] {
+                ev.force[c.clone()].fill(0.0);
+                for v in [&mut ev.stiffness, &mut ev.damping, &mut ev.mass] {
+                    v[b.clone()].fill(0.0);
+                }
             }
             let x = LocalMotion {
                 q: &ev.q[c.clone()],
@@ -361,7 +416,9 @@ impl Condensed {
                 damping: &mut ev.damping[b.clone()],
                 mass: &mut ev.mass[b],
             };
-            acts |= el.evaluate(&x, ctx, &mut out);
+            let acting = el.evaluate(&x, ctx, &mut out);
+            ev.dirty[e] = acting;
+            acts |= acting;
         }
         acts
     }

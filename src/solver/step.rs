@@ -254,13 +254,16 @@ impl Integrator {
         }
         let (ul, ut, vt) = (&self.ws.u_lin, &self.ws.ut, &self.ws.vt);
         x.u.col_as_slice_mut(0).copy_from_slice(ul);
-        let a = x.a.col_as_slice_mut(0);
-        for i in 0..ul.len() {
-            a[i] = c0 * (ul[i] - ut[i]);
+        for ((a, u), t) in x.a.col_as_slice_mut(0).iter_mut().zip(ul).zip(ut) {
+            *a = c0 * (u - t);
         }
-        let (a, v) = (x.a.col_as_slice(0), x.v.col_as_slice_mut(0));
-        for i in 0..ul.len() {
-            v[i] = vt[i] + gamma * h * a[i];
+        for ((v, t), a) in
+            x.v.col_as_slice_mut(0)
+                .iter_mut()
+                .zip(vt)
+                .zip(x.a.col_as_slice(0))
+        {
+            *v = t + gamma * h * a;
         }
         std::mem::swap(&mut x.p, &mut self.p_next);
         Ok(())
