@@ -14,8 +14,8 @@
 //! | `rub.casing_offset_x/y` | [-1e-2, 1e-2] m | Table 2: 8e-5 |
 //! | `rub.friction_regularisation` | [1e-6, 10] m/s | default 0.01; rim speeds are ~100 m/s |
 //! | `disc[k].unbalance_phase` | [-2 pi, 2 pi] rad | one turn either way |
-//! | `bearing[j].kxx/kyy` | [1e3, 1e10] N/m | the geometries: 1e6 to 1.2e8 |
-//! | `bearing[j].cxx/cyy` | [0, 1e6] N s/m | the geometries: 0 to 6000 |
+//! | `bearing[j].kxx/kyy` | [1e3, 1e10] N/m | the shipped geometries: 1.0e6 to 2.3e8 |
+//! | `bearing[j].cxx/cyy` | [0, 1e6] N s/m | the shipped geometries: 100 to 6000 |
 //! | `damping.alpha` | [0, 1e3] 1/s | default 7.9 (2 % at 35 Hz and 300 Hz) |
 //! | `damping.beta` | [0, 1e-2] s | default 1.9e-5 |
 //! | `solver.step` | [1e-6, 1e-2] s | default 1e-4; at most 1e4 internal steps per 10 ms |
