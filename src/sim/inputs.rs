@@ -109,6 +109,16 @@ impl Inputs {
         (self.unbalance[k] + self.unbalance_rate[k] * (t - self.unbalance_t_set[k])).max(0.0)
     }
 
+    /// The values where their ramps start, and the rates.
+    pub fn held(&self) -> InputValues {
+        InputValues {
+            speed: self.speed,
+            speed_rate: self.speed_rate,
+            unbalance: self.unbalance.clone(),
+            unbalance_rate: self.unbalance_rate.clone(),
+        }
+    }
+
     /// The values and rates at time t.
     pub fn values_at(&self, t: f64) -> InputValues {
         let (speed, speed_rate) = self.speeds_at(t);

@@ -429,6 +429,13 @@ impl Simulation {
         self.inputs.values_at(self.state.t)
     }
 
+    /// The inputs as last set: each value where its ramp starts (the value given by the last
+    /// setter call, or where a rate change re-based it), with the rates. This is what an
+    /// importer reads back from an input, whereas [`Self::inputs`] evaluates the ramps now.
+    pub fn held_inputs(&self) -> InputValues {
+        self.inputs.held()
+    }
+
     /// Hold a spool's speed (rad/s) at `value` from the current time on (its rate zeroed; the
     /// other spool's ramp is re-based at the current time).
     pub fn set_speed(&mut self, spool: Structure, value: f64) -> Result<(), SimError> {

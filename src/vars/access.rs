@@ -76,9 +76,10 @@ pub fn output(sim: &Simulation, o: Output) -> Value {
     })
 }
 
-/// An input's value now (ramps evaluated at the simulation's time).
+/// An input's value as the importer set it (the start of its ramp when a derivative was set:
+/// fmi2GetReal of an input returns what fmi2SetReal gave, not an extrapolation).
 pub fn input(sim: &Simulation, i: Input) -> Value {
-    let now = sim.inputs();
+    let now = sim.held_inputs();
     Value::Real(match i {
         Input::Speed(r) => now.speed[spool(r)],
         Input::Unbalance(k) => now.unbalance.get(k).copied().unwrap_or(0.0),

@@ -307,3 +307,21 @@ fn instances_are_independent() {
     assert_eq!(a.get("disc[1].ux"), c.get("disc[1].ux"));
     assert_ne!(a.get("disc[1].ux"), b.get("disc[1].ux"));
 }
+
+#[test]
+fn an_input_reads_back_as_set_while_its_derivative_ramps_the_simulation() {
+    let f = Fmu::new("ramp");
+    f.init(0.0, None);
+    let rate = 50.0;
+    assert_eq!(f.set("lp.speed", W3000), Fmi2Status::Ok);
+    let r = unsafe { fmi2SetRealInputDerivatives(f.c, &vr("lp.speed"), 1, &1, &rate) };
+    assert_eq!(r, Fmi2Status::Ok);
+    let before = f.get("lp.angle");
+    assert_eq!(f.step(0.0, 0.1), Fmi2Status::Ok);
+    // The input reads back as fmi2SetReal gave it ...
+    assert_eq!(f.get("lp.speed"), W3000);
+    // ... while the spool turned at the ramped speed: angle = W t + rate t^2 / 2.
+    let turned = f.get("lp.angle") - before;
+    let want = W3000 * 0.1 + 0.5 * rate * 0.1 * 0.1;
+    assert!((turned - want).abs() < 1e-9 * want, "{turned} vs {want}");
+}
