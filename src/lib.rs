@@ -19,4 +19,5 @@ pub mod fmi2;
 pub mod model;
 pub mod sim;
 pub mod solver;
+pub mod unbalance;
 pub mod vars;

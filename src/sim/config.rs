@@ -22,6 +22,9 @@ pub struct SimConfig {
     pub start_steady: bool,
     /// Whether the rub law acts (if the geometry has a rub pair).
     pub rub_enabled: bool,
+    /// Whether the unbalances turn with their discs' twist and drive torsion
+    /// ([`crate::unbalance`]); without it they are known loads on the rigid spool angle.
+    pub unbalance_coupling: bool,
     /// Relative speed change beyond which the effective matrix is refactorised (below it the
     /// gyroscopic difference is a lagged correction force, see [`crate::solver`]).
     pub refactor_relative: f64,
@@ -37,6 +40,7 @@ impl SimConfig {
             hht_alpha: 0.0,
             start_steady: false,
             rub_enabled: true,
+            unbalance_coupling: true,
             refactor_relative: REFACTOR_RELATIVE,
         }
     }

@@ -37,6 +37,7 @@ use crate::solver::{
     ElementContext, FactorError, Hht, Integrator, LinearSystem, NonlinearElement, Settings, Step,
     StepError,
 };
+use crate::unbalance::UnbalanceElement;
 use inputs::{Inputs, SPEED_NAMES, check_rub_law, check_speed};
 use loads::{RubDofs, rotor_index};
 use state::State;
@@ -50,12 +51,20 @@ pub use error::{SimError, time};
 pub use inputs::{InputValues, RubSettings};
 pub use limits::{MAX_RUB_STIFFNESS, MAX_SPEED, MIN_STEP};
 
+/// Most fixed-point passes of a restart with the coupling.
+const RESTART_PASSES: usize = 20;
+
 pub struct Simulation {
     model: Model,
     config: SimConfig,
     b: Mat<f64>,
     rub_dofs: Option<RubDofs>,
     rub: RubSettings,
+    /// The unbalances' coupling element, with the coupling on.
+    unbalance: Option<UnbalanceElement>,
+    /// Discs whose twist is a rotor's clamped drive DOF: their unbalance torque acts on the
+    /// clamp (`(spool, disc)`).
+    clamped_discs: Vec<(usize, usize)>,
     inputs: Inputs,
     state: State,
     integrator: Integrator,
@@ -63,6 +72,10 @@ pub struct Simulation {
     clamps: [Option<usize>; 2],
     /// M^-1, to restart the accelerations when the inputs jump.
     m_inv: Mat<f64>,
+    /// `M^-1 B` in the coupling's columns, to restart the accelerations with its forces.
+    m_inv_b: Mat<f64>,
+    /// The coupling's forces during a restart (3 per disc).
+    restart_forces: Vec<f64>,
     r0: Mat<f64>,
     /// Inputs or rub settings changed since the last step: the next step first re-evaluates
     /// the loads and accelerations at the current time with the new values.
@@ -125,7 +138,8 @@ impl Simulation {
             });
         }
         let n = model.n();
-        let (b, rub_dofs) = loads::load_columns(&model);
+        let coupled = config.unbalance_coupling;
+        let (b, rub_dofs) = loads::load_columns(&model, coupled);
         let m_cols = b.ncols();
         let law = config.geometry.rub.as_ref().map(|r| RubLaw {
             stiffness: r.stiffness_N_per_m,
@@ -162,10 +176,23 @@ impl Simulation {
             refactor_relative: config.refactor_relative,
             max_displacement: DIVERGED_DISPLACEMENT,
         };
-        // The integrator's buffers are sized for the rub element, enabled or not.
+        let mut clamped_discs = Vec::new();
+        for (k, d) in model.discs.iter().enumerate() {
+            let r = rotor_index(d.structure);
+            if clamps[r].is_some()
+                && clamps[r] == model.layout.full_dof(d.structure, d.node, Dof::Rz)
+            {
+                clamped_discs.push((r, k));
+            }
+        }
+        // The integrator's buffers are sized for every element, acting or not.
         let sizing = rub_dofs.as_ref().map(|rd| RubElement::new(rub.law, rd.at));
-        let elements: Vec<&dyn NonlinearElement> =
+        let unbalance = coupled.then(|| loads::unbalance_element(&model));
+        let mut elements: Vec<&dyn NonlinearElement> =
             sizing.iter().map(|e| e as &dyn NonlinearElement).collect();
+        if let Some(u) = &unbalance {
+            elements.push(u);
+        }
         let integrator = Integrator::new(
             &linear_system(&model, &b),
             settings,
@@ -178,11 +205,15 @@ impl Simulation {
             b,
             rub_dofs,
             rub,
+            unbalance,
+            clamped_discs,
             state: State::rest(t0, inputs.speed, n, m_cols),
             inputs,
             integrator,
             clamps,
             m_inv: Mat::zeros(n, n),
+            m_inv_b: Mat::zeros(0, 0),
+            restart_forces: vec![0.0; 3 * model.discs.len()],
             r0: Mat::zeros(n, 1),
             inputs_changed: false,
             config,
@@ -229,6 +260,10 @@ impl Simulation {
             .llt(Side::Lower)
             .map_err(|_| SimError::BadState("mass matrix not positive definite".into()))?;
         self.m_inv = faer::linalg::solvers::DenseSolveCore::inverse(&llt);
+        if let Some(u) = &self.unbalance {
+            let cols = 3 * u.discs().len();
+            self.m_inv_b = &self.m_inv * self.b.subcols(0, cols);
+        }
         // M a0 = B p0 - D v0 - K u0.
         self.restart_loads()?;
         let finite = |m: &Mat<f64>| m.col_as_slice(0).iter().all(|x| x.is_finite());
@@ -301,6 +336,7 @@ impl Simulation {
             self.integrator.next_loads(),
             &self.model,
             &self.inputs,
+            self.unbalance.is_some(),
             t1,
             phi1,
             omega1,
@@ -321,13 +357,30 @@ impl Simulation {
             Some(rd) if self.rub.enabled => Some(RubElement::new(self.rub.law, rd.at)),
             _ => None,
         };
+        // The coupling acts from the first step with an unbalance; without one it leaves the
+        // step as it was, so it is not given to the integrator at all.
+        let unbalance = self.unbalance.as_mut().and_then(|u| {
+            for k in 0..u.discs().len() {
+                u.set_amount(k, self.inputs.unbalance_at(k, t1));
+            }
+            u.active().then_some(u)
+        });
+        let mut set: [Option<&mut dyn NonlinearElement>; 2] = [
+            rub.as_mut().map(|e| e as &mut dyn NonlinearElement),
+            unbalance.map(|e| e as &mut dyn NonlinearElement),
+        ];
+        let mut buf: [&mut dyn NonlinearElement; 2];
         let mut one: [&mut dyn NonlinearElement; 1];
-        let elements: &mut [&mut dyn NonlinearElement] = match rub.as_mut() {
-            Some(e) => {
-                one = [e];
+        let elements: &mut [&mut dyn NonlinearElement] = match &mut set {
+            [Some(a), Some(b)] => {
+                buf = [*a, *b];
+                &mut buf
+            }
+            [Some(a), None] | [None, Some(a)] => {
+                one = [*a];
                 &mut one
             }
-            None => &mut [],
+            [None, None] => &mut [],
         };
         self.integrator
             .step(
@@ -357,6 +410,7 @@ impl Simulation {
             &mut self.state.x.p,
             &self.model,
             &self.inputs,
+            self.unbalance.is_some(),
             t0,
             self.state.phi,
             omega0,
@@ -405,8 +459,62 @@ impl Simulation {
             1.0,
             Par::Seq,
         );
+        self.restart_coupling(t0, omega0, accel0);
         self.inputs_changed = false;
         Ok(())
+    }
+
+    /// With the coupling, its forces depend on the accelerations they cause:
+    /// `M a = B p(a) - D v - K u`. From the accelerations without them, iterate
+    /// `a += M^-1 B_c (p_c(a) - p_c)` to a fixed point (a contraction by about
+    /// `U^2 / (m I_p)`, 1e-4 at the paper's unbalances: three or four passes).
+    fn restart_coupling(&mut self, t0: f64, omega0: [f64; 2], accel0: [f64; 2]) {
+        let Some(el) = self.unbalance.as_mut() else {
+            return;
+        };
+        for k in 0..el.discs().len() {
+            el.set_amount(k, self.inputs.unbalance_at(k, t0));
+        }
+        let ctx = ElementContext {
+            t: t0,
+            phi: self.state.phi,
+            omega: omega0,
+            accel: accel0,
+        };
+        let cols = 3 * el.discs().len();
+        let f = &mut self.restart_forces;
+        f.resize(cols, 0.0);
+        for _ in 0..RESTART_PASSES {
+            let x = &mut self.state.x;
+            el.forces_at(
+                x.u.col_as_slice(0),
+                x.v.col_as_slice(0),
+                x.a.col_as_slice(0),
+                &ctx,
+                f,
+            );
+            let p = &mut x.p.col_as_slice_mut(0)[..cols];
+            let mut change: f64 = 0.0;
+            let mut size: f64 = 0.0;
+            for (j, (pj, &fj)) in p.iter_mut().zip(f.iter()).enumerate() {
+                let d = fj - *pj;
+                *pj = fj;
+                change = change.max(d.abs());
+                size = size.max(fj.abs());
+                if d != 0.0 {
+                    for (a, m) in
+                        x.a.col_as_slice_mut(0)
+                            .iter_mut()
+                            .zip(self.m_inv_b.col_as_slice(j))
+                    {
+                        *a += m * d;
+                    }
+                }
+            }
+            if change <= 1e-14 * size {
+                break;
+            }
+        }
     }
 
     pub fn time(&self) -> f64 {
@@ -503,7 +611,33 @@ impl Simulation {
 
     /// The reaction torque of the drive clamp of a rotor (N m about +z), 0 for free-free torsion.
     pub fn drive_torque(&self, rotor: Structure) -> f64 {
-        outputs::drive_torque(&self.model, &self.clamps, &self.state, rotor)
+        let r = outputs::drive_torque(&self.model, &self.clamps, &self.state, rotor);
+        // The clamp also balances the unbalance torque of a disc on the clamped twist.
+        self.clamped_discs
+            .iter()
+            .filter(|&&(spool, _)| spool == rotor_index(rotor))
+            .fold(r, |r, &(_, k)| r - self.unbalance_torque(k))
+    }
+
+    /// The unbalance torque `T_z = U (x'' sin psi - y'' cos psi)` on disc k's twist (N m about
+    /// +z), 0 without the coupling ([`crate::unbalance`]).
+    pub fn unbalance_torque(&self, k: usize) -> f64 {
+        match self.unbalance {
+            Some(_) => self
+                .state
+                .x
+                .p
+                .col_as_slice(0)
+                .get(3 * k + 2)
+                .copied()
+                .unwrap_or(0.0),
+            None => 0.0,
+        }
+    }
+
+    /// Power dissipated by all damping, `v^T C v` (W): bearings, Rayleigh and torsion.
+    pub fn damping_power(&self) -> f64 {
+        outputs::damping_power(&self.model, &self.state)
     }
 
     /// Load carried by bearing j: `K (u_a - u_b) + C (v_a - v_b)` (N), the force end a exerts on

@@ -8,6 +8,7 @@
 //!   equations, `T = sum_j (M_cj a_j + C_cj v_j + K_cj u_j)` over the free DOFs j.
 //! - Bearing force: `K (u_a - u_b) + C (v_a - v_b)`, the force end a exerts on end b.
 //! - Vibration energy: `v^T M v / 2 + u^T K u / 2`.
+//! - Damping power: `v^T C v`, what all damping dissipates (the gyroscopic terms do no work).
 
 use super::loads::{RubDofs, rotor_index};
 use super::state::State;
@@ -110,4 +111,11 @@ pub(super) fn energy(model: &Model, state: &State) -> f64 {
         e += 0.5 * (v[(i, 0)] * mv[(i, 0)] + u[(i, 0)] * ku[(i, 0)]);
     }
     e
+}
+
+/// Power dissipated by all damping, `v^T C v` (W).
+pub(super) fn damping_power(model: &Model, state: &State) -> f64 {
+    let v = &state.x.v;
+    let cv = &model.c * v;
+    (0..model.n()).map(|i| v[(i, 0)] * cv[(i, 0)]).sum()
 }

@@ -73,6 +73,8 @@ pub fn output(sim: &Simulation, o: Output) -> Value {
         Output::DriveTorque(r) => sim.drive_torque(structure(r)),
         Output::Angle(r) => sim.angle(structure(r)),
         Output::VibrationEnergy => sim.energy(),
+        Output::DampingPower => sim.damping_power(),
+        Output::UnbalanceTorque(k) => sim.unbalance_torque(k),
     })
 }
 

@@ -286,6 +286,7 @@ impl Params {
         cfg.step = self.real(Var::Fixed(Fixed::SolverStep));
         cfg.hht_alpha = self.real(Var::Fixed(Fixed::SolverHhtAlpha));
         cfg.start_steady = self.boolean(Var::Fixed(Fixed::SolverStartSteady));
+        cfg.unbalance_coupling = self.boolean(Var::Fixed(Fixed::UnbalanceCoupling));
         cfg.rub_enabled = self.boolean(Var::Tunable(Tunable::RubEnabled));
         cfg
     }

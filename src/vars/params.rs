@@ -222,6 +222,7 @@ fn note(var: Var) -> Option<String> {
             Fixed::SolverStep => "default 1e-4 s, from the convergence study",
             Fixed::SolverHhtAlpha => "HHT alpha: -1/3 to 0; 0 is Newmark's average acceleration",
             Fixed::SolverStartSteady
+            | Fixed::UnbalanceCoupling
             | Fixed::CasingModel
             | Fixed::TorsionBoundary
             | Fixed::Geometry => return None,
@@ -268,6 +269,7 @@ fn reason(s: &VarSpec, v: &Value) -> Option<Reason> {
             | Fixed::SolverStep
             | Fixed::SolverHhtAlpha
             | Fixed::SolverStartSteady
+            | Fixed::UnbalanceCoupling
             | Fixed::CasingModel
             | Fixed::TorsionBoundary
             | Fixed::Geometry => None,

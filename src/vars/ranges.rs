@@ -72,6 +72,7 @@ pub fn range(var: Var) -> Option<(f64, f64)> {
             Fixed::SolverStep => Some(SOLVER_STEP),
             Fixed::SolverHhtAlpha => Some((HHT_ALPHA_MIN, HHT_ALPHA_MAX)),
             Fixed::SolverStartSteady
+            | Fixed::UnbalanceCoupling
             | Fixed::CasingModel
             | Fixed::TorsionBoundary
             | Fixed::Geometry => None,

@@ -182,6 +182,7 @@ pub enum Fixed {
     SolverStep,
     SolverHhtAlpha,
     SolverStartSteady,
+    UnbalanceCoupling,
     CasingModel,
     TorsionBoundary,
     Geometry,
@@ -203,6 +204,8 @@ pub enum Output {
     DriveTorque(Rotor),
     Angle(Rotor),
     VibrationEnergy,
+    DampingPower,
+    UnbalanceTorque(usize),
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -252,6 +255,7 @@ pub const UNITS: &[UnitDef] = &[
     ("N.m", [1, 2, -2, 0, 0, 0, 0, 0], &[]),
     ("kg.m", [1, 1, 0, 0, 0, 0, 0, 0], &[("g.mm", 1e6)]),
     ("J", [1, 2, -2, 0, 0, 0, 0, 0], &[]),
+    ("W", [1, 2, -3, 0, 0, 0, 0, 0], &[]),
 ];
 
 /// Log categories: (name, description).

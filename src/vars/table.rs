@@ -340,6 +340,17 @@ pub fn table(g: &Geometry, sizes: &Sizes) -> Vec<VarSpec> {
         "start from the linear steady unbalance response instead of rest".into(),
     );
     b.push(
+        "model.unbalance_coupling".into(),
+        Var::Fixed(Fixed::UnbalanceCoupling),
+        Type::Boolean,
+        Causality::Parameter,
+        Variability::Fixed,
+        Some(Value::Boolean(true)),
+        None,
+        None,
+        "the unbalances turn with their discs' twist and drive torsion, T_z = U (x'' sin psi - y'' cos psi); false: known loads on the rigid spool angle".into(),
+    );
+    b.push(
         "casing.model".into(),
         Var::Fixed(Fixed::CasingModel),
         Type::Enumeration("CasingModel"),
@@ -436,6 +447,16 @@ pub fn table(g: &Geometry, sizes: &Sizes) -> Vec<VarSpec> {
                 format!("disc {} {s}", k + 1),
             );
         }
+        b.out(
+            format!("disc[{}].unbalance_torque", k + 1),
+            Var::Output(Output::UnbalanceTorque(k)),
+            Some("N.m"),
+            None,
+            format!(
+                "unbalance torque on disc {} about +z, U (x'' sin psi - y'' cos psi) (0 without model.unbalance_coupling)",
+                k + 1
+            ),
+        );
     }
     b.out(
         "rub.penetration".into(),
@@ -538,6 +559,13 @@ pub fn table(g: &Geometry, sizes: &Sizes) -> Vec<VarSpec> {
         Some("J"),
         None,
         "kinetic plus strain energy of the vibration, v^T M v / 2 + u^T K u / 2".into(),
+    );
+    b.out(
+        "model.damping_power".into(),
+        Var::Output(Output::DampingPower),
+        Some("W"),
+        None,
+        "power dissipated by all damping, v^T C v".into(),
     );
     b.vars
 }

@@ -7,16 +7,16 @@
 //! | 1-9 | `lp.speed`, `hp.speed` | 1, 2 |
 //! | 11-99 | `disc[k].unbalance` | 10 + k |
 //! | 100-199 | tunable parameters (the rub law) | 100 + item |
-//! | 200-299 | fixed scalar parameters (damping, solver, casing, torsion, geometry) | 200 + item |
+//! | 200-299 | fixed scalar parameters (damping, solver, casing, torsion, geometry, coupling) | 200 + item |
 //! | 301-399 | `disc[k].unbalance_phase` | 300 + k |
 //! | 410-999 | `bearing[j].kxx, kyy, cxx, cyy` | 400 + 10 j + 0..3 |
 //! | 1010-1999 | `lp.node[i].ux, uy, rz` | 1000 + 10 i + component |
 //! | 2010-2999 | `hp.node[i].ux, uy, rz` | 2000 + 10 i + component |
 //! | 3010-3999 | `casing.node[i].ux, uy, ax, ay` | 3000 + 10 i + component |
-//! | 4010-4999 | `disc[k].ux, uy, rz` | 4000 + 10 k + component |
+//! | 4010-4999 | `disc[k].ux, uy, rz`, `.unbalance_torque` | 4000 + 10 k + component, + 5 |
 //! | 5000-5099 | rub outputs | 5000 + item |
 //! | 5100-5199 | `lp/hp.rub_torque`, `.drive_torque`, `.angle` | 5100 + 10 family + spool |
-//! | 5200-5299 | `model.vibration_energy` | 5200 |
+//! | 5200-5299 | `model.vibration_energy`, `model.damping_power` | 5200, 5201 |
 //! | 6010-6999 | `bearing[j].fx, fy` | 6000 + 10 j + axis |
 //!
 //! Components: ux 0, uy 1, rz 2, ax 3, ay 4. Axes: x 0, y 1. Spools: LP 0, HP 1. Within a
@@ -98,6 +98,7 @@ pub fn value_reference(var: Var) -> u32 {
             Fixed::CasingModel => 205,
             Fixed::TorsionBoundary => 206,
             Fixed::Geometry => 207,
+            Fixed::UnbalanceCoupling => 208,
             Fixed::UnbalancePhase(k) => 300 + nr(k),
             Fixed::BearingStiffness(j, a) => 400 + 10 * nr(j) + axis(a),
             Fixed::BearingDamping(j, a) => 400 + 10 * nr(j) + 2 + axis(a),
@@ -122,6 +123,8 @@ pub fn value_reference(var: Var) -> u32 {
             Output::DriveTorque(r) => 5110 + spool(r),
             Output::Angle(r) => 5120 + spool(r),
             Output::VibrationEnergy => 5200,
+            Output::DampingPower => 5201,
+            Output::UnbalanceTorque(k) => 4000 + 10 * nr(k) + 5,
             Output::BearingForce(j, a) => 6000 + 10 * nr(j) + axis(a),
         },
     }

@@ -14,8 +14,15 @@ const FILE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/table2-golde
 
 /// (time, name) -> f64 bits of every Real output, and how many of those instants are in contact.
 fn run() -> (BTreeMap<(String, String), u64>, usize) {
-    let names: Vec<String> = output_names();
+    let names: Vec<String> = output_names()
+        .into_iter()
+        .filter(|n| !added_since(n))
+        .collect();
     let fmu = Fmu::table2("golden");
+    assert_eq!(
+        fmu.set_bool("model.unbalance_coupling", false),
+        Fmi2Status::Ok
+    );
     fmu.init(0.0, None);
     let mut out = BTreeMap::new();
     let mut contacts = 0;
@@ -34,6 +41,11 @@ fn run() -> (BTreeMap<(String, String), u64>, usize) {
         }
     }
     (out, contacts)
+}
+
+/// The outputs added after the recording.
+fn added_since(name: &str) -> bool {
+    name.ends_with(".unbalance_torque") || name == "model.damping_power"
 }
 
 #[test]

@@ -1,0 +1,374 @@
+//! The unbalances turning with their discs: the lateral-torsional coupling they carry, as one
+//! nonlinear element of the implicit step over every disc's `[x, y, theta]`.
+//!
+//! # Law
+//!
+//! Disc k carries the unbalance `U = m e` (kg m) at the phase beta. It sits on the disc, so it
+//! turns with the disc's total angle `psi = phi + theta + beta`: the spool's rigid angle phi
+//! (speed `Omega = phi'`, acceleration `alpha = Omega'`) plus the disc node's torsional twist
+//! theta. The point mass's kinetic energy `m/2 |(x - e psi' sin psi, y + e psi' cos psi)'|^2`
+//! holds the cross term `U psi' (y' cos psi - x' sin psi)`, linear in U; Lagrange's equations
+//! give from it, as generalised forces on the disc's `[x, y, theta]` (signed speeds: the same
+//! formulas hold in counter-rotation),
+//!
+//! - `F_x = U (w^2 cos psi + a sin psi)`,
+//! - `F_y = U (w^2 sin psi - a cos psi)`,
+//! - `T_z = U (x'' sin psi - y'' cos psi)`,
+//!
+//! with `w = Omega + theta'` and `a = alpha + theta''`. The point mass's own terms of order
+//! `m` (its translational inertia, part of the disc's mass) and `m e^2` (its polar inertia, of
+//! order `U^2 / m`: 6e-9 kg m^2 at the paper's 156e-6 kg m and 4 g, against disc polar inertias
+//! of 1e-3 to 1e-1 kg m^2) are left out. With theta = 0 the forces are the plain unbalance
+//! forcing; `T_z` is the only path by which lateral vibration drives torsion. The cross term's
+//! Lagrangian makes the mass tangent symmetric.
+//!
+//! # Tangent
+//!
+//! With `F = (F_x, F_y)` and `s, c = sin psi, cos psi`, the nonzero entries of
+//! `K = -dg/dq`, `C = -dg/dq'`, `M = -dg/dq''` (rows: force; columns: coordinate) are
+//! `K[x, theta] = F_y`, `K[y, theta] = -F_x`, `K[theta, theta] = -U (x'' c + y'' s)`;
+//! `C[x, theta] = -2 U w c`, `C[y, theta] = -2 U w s`;
+//! `M[x, theta] = M[theta, x] = -U s`, `M[y, theta] = M[theta, y] = U c`.
+//!
+//! A disc whose twist is constrained (the drive disc under drive-clamped torsion) has theta = 0
+//! and its `T_z` acts on the clamp; the simulation adds it to the clamp's reaction.
+
+use std::ops::Range;
+
+use crate::solver::{ElementContext, ElementResponse, LocalMotion, NonlinearElement};
+
+/// One disc's unbalance as the element sees it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DiscUnbalance {
+    /// The spool spinning the disc (0 LP, 1 HP).
+    pub spool: usize,
+    /// The unbalance's phase beta (rad).
+    pub phase: f64,
+    /// The unbalance U (kg m) at the end of the step.
+    pub amount: f64,
+}
+
+/// The forces and tangents of one disc's unbalance at `psi = phi + theta + beta`, for
+/// `q = [x, y, theta]` and its rates, the spool speed `omega` and acceleration `accel`. Tangent
+/// blocks are 3 x 3, column-major; each output is overwritten.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct DiscResponse {
+    pub force: [f64; 3],
+    pub stiffness: [f64; 9],
+    pub damping: [f64; 9],
+    pub mass: [f64; 9],
+}
+
+impl DiscUnbalance {
+    /// The law at the disc's motion, the spool angle `phi`, speed and acceleration.
+    pub fn evaluate(
+        &self,
+        q: [f64; 3],
+        qd: [f64; 3],
+        qdd: [f64; 3],
+        phi: f64,
+        omega: f64,
+        accel: f64,
+    ) -> DiscResponse {
+        let u = self.amount;
+        let (s, c) = (phi + q[2] + self.phase).sin_cos();
+        let w = omega + qd[2];
+        let a = accel + qdd[2];
+        let fx = u * (w * w * c + a * s);
+        let fy = u * (w * w * s - a * c);
+        let tz = u * (qdd[0] * s - qdd[1] * c);
+        // Column-major 3 x 3: entry (row i, column j) at 3 j + i; theta is column 2.
+        let mut r = DiscResponse {
+            force: [fx, fy, tz],
+            ..Default::default()
+        };
+        r.stiffness[6] = fy;
+        r.stiffness[7] = -fx;
+        r.stiffness[8] = -u * (qdd[0] * c + qdd[1] * s);
+        r.damping[6] = -2.0 * u * w * c;
+        r.damping[7] = -2.0 * u * w * s;
+        r.mass[6] = -u * s;
+        r.mass[7] = u * c;
+        r.mass[2] = -u * s;
+        r.mass[5] = u * c;
+        r
+    }
+}
+
+/// Every disc's unbalance coupling as one element: local coordinates `[x, y, theta]` of disc 0,
+/// then disc 1, ...; load columns `first_column ..` in the same order (the simulation gives
+/// each disc's twist column the inertia relief of free-free torsion).
+#[derive(Debug, Clone, PartialEq)]
+pub struct UnbalanceElement {
+    discs: Vec<DiscUnbalance>,
+    dofs: Vec<Option<usize>>,
+    first_column: usize,
+}
+
+impl UnbalanceElement {
+    /// For these discs, with the free DOF of each disc's `[x, y, theta]` (3 per disc, in
+    /// order) and the first of their load columns.
+    pub fn new(discs: Vec<DiscUnbalance>, dofs: Vec<Option<usize>>, first_column: usize) -> Self {
+        Self {
+            discs,
+            dofs,
+            first_column,
+        }
+    }
+
+    /// Set disc k's unbalance (kg m) for the next evaluations.
+    pub fn set_amount(&mut self, k: usize, amount: f64) {
+        if let Some(d) = self.discs.get_mut(k) {
+            d.amount = amount;
+        }
+    }
+
+    /// Whether any disc carries an unbalance.
+    pub fn active(&self) -> bool {
+        self.discs.iter().any(|d| d.amount != 0.0)
+    }
+
+    /// Every disc's `[F_x, F_y, T_z]` into `out` (3 per disc) at the displacements, velocities
+    /// and accelerations of all free DOFs (for a restart of the accelerations outside a step).
+    pub fn forces_at(
+        &self,
+        u: &[f64],
+        v: &[f64],
+        a: &[f64],
+        ctx: &ElementContext,
+        out: &mut [f64],
+    ) {
+        let pick = |x: &[f64], k: usize| {
+            let at = |j: usize| {
+                self.dofs
+                    .get(3 * k + j)
+                    .copied()
+                    .flatten()
+                    .and_then(|i| x.get(i).copied())
+                    .unwrap_or(0.0)
+            };
+            [at(0), at(1), at(2)]
+        };
+        for (k, d) in self.discs.iter().enumerate() {
+            let f = d
+                .evaluate(
+                    pick(u, k),
+                    pick(v, k),
+                    pick(a, k),
+                    ctx.phi[d.spool],
+                    ctx.omega[d.spool],
+                    ctx.accel[d.spool],
+                )
+                .force;
+            for (o, f) in out.iter_mut().skip(3 * k).zip(f) {
+                *o = f;
+            }
+        }
+    }
+
+    pub fn discs(&self) -> &[DiscUnbalance] {
+        &self.discs
+    }
+}
+
+impl NonlinearElement for UnbalanceElement {
+    fn dofs(&self) -> &[Option<usize>] {
+        &self.dofs
+    }
+
+    fn load_columns(&self) -> Range<usize> {
+        self.first_column..self.first_column + 3 * self.discs.len()
+    }
+
+    fn evaluate(
+        &mut self,
+        x: &LocalMotion<'_>,
+        ctx: &ElementContext,
+        out: &mut ElementResponse<'_>,
+    ) -> bool {
+        let n = 3 * self.discs.len();
+        let three = |v: &[f64], k: usize| {
+            let at = |j: usize| v.get(3 * k + j).copied().unwrap_or(0.0);
+            [at(0), at(1), at(2)]
+        };
+        let mut acts = false;
+        for (k, d) in self.discs.iter().enumerate() {
+            if d.amount == 0.0 {
+                continue;
+            }
+            acts = true;
+            let r = d.evaluate(
+                three(x.q, k),
+                three(x.qd, k),
+                three(x.qdd, k),
+                ctx.phi[d.spool],
+                ctx.omega[d.spool],
+                ctx.accel[d.spool],
+            );
+            for i in 0..3 {
+                if let Some(f) = out.force.get_mut(3 * k + i) {
+                    *f = r.force[i];
+                }
+                for j in 0..3 {
+                    // Disc k's block sits on the diagonal of the n x n column-major tangent.
+                    let at = (3 * k + j) * n + 3 * k + i;
+                    for (dst, src) in [
+                        (&mut *out.stiffness, &r.stiffness),
+                        (&mut *out.damping, &r.damping),
+                        (&mut *out.mass, &r.mass),
+                    ] {
+                        if let Some(e) = dst.get_mut(at) {
+                            *e = src[3 * j + i];
+                        }
+                    }
+                }
+            }
+        }
+        acts
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn disc() -> DiscUnbalance {
+        DiscUnbalance {
+            spool: 1,
+            phase: 0.4,
+            amount: 156e-6,
+        }
+    }
+
+    /// The exact tangent against central finite differences of the law, entry by entry, at a
+    /// generic state in counter-rotation with a spool acceleration.
+    #[test]
+    fn tangent_matches_finite_differences() {
+        let d = disc();
+        let q = [3e-5, -2e-5, 4e-3];
+        let qd = [0.02, 0.01, 0.7];
+        let qdd = [35.0, -12.0, 90.0];
+        let (phi, omega, accel) = (1.3, -534.0, 25.0);
+        let r = d.evaluate(q, qd, qdd, phi, omega, accel);
+        for (which, scale) in [(0, 1e-3), (1, 1e-1), (2, 1e2)] {
+            for j in 0..3 {
+                let h = scale * 1e-6;
+                let shifted = |sign: f64| {
+                    let (mut a, mut b, mut c) = (q, qd, qdd);
+                    match which {
+                        0 => a[j] += sign * h,
+                        1 => b[j] += sign * h,
+                        _ => c[j] += sign * h,
+                    }
+                    d.evaluate(a, b, c, phi, omega, accel).force
+                };
+                let (fp, fm) = (shifted(1.0), shifted(-1.0));
+                let tangent = match which {
+                    0 => &r.stiffness,
+                    1 => &r.damping,
+                    _ => &r.mass,
+                };
+                for i in 0..3 {
+                    let fd = -(fp[i] - fm[i]) / (2.0 * h);
+                    let exact = tangent[3 * j + i];
+                    let size = tangent.iter().fold(0.0_f64, |m, t| m.max(t.abs()));
+                    assert!(
+                        (fd - exact).abs() <= 1e-6 * size,
+                        "d g[{i}] / d (kind {which})[{j}]: exact {exact:e}, finite differences {fd:e}"
+                    );
+                }
+            }
+        }
+    }
+
+    /// With theta = 0 the forces are the plain unbalance forcing `U Omega^2 (cos, sin)` plus
+    /// the angular-acceleration terms, and the torque of a steady circular synchronous whirl of
+    /// radius r lagging by lambda is `-U Omega^2 r sin(lambda)` at every instant.
+    #[test]
+    fn rigid_disc_limits() {
+        let d = DiscUnbalance {
+            spool: 0,
+            phase: 0.0,
+            amount: 2e-4,
+        };
+        let (omega, accel, r, lambda) = (314.0_f64, 3.0, 5e-5, 0.6_f64);
+        for t in [0.0, 0.001, 0.0137] {
+            let phi = omega * t;
+            let wt = phi - lambda;
+            let qdd = [
+                -omega * omega * r * wt.cos(),
+                -omega * omega * r * wt.sin(),
+                0.0,
+            ];
+            let g = d.evaluate([0.0; 3], [0.0; 3], qdd, phi, omega, accel).force;
+            let (s, c) = phi.sin_cos();
+            let want_x = 2e-4 * (omega * omega * c + accel * s);
+            let want_y = 2e-4 * (omega * omega * s - accel * c);
+            assert!((g[0] - want_x).abs() <= 1e-12 * want_x.abs().max(1.0));
+            assert!((g[1] - want_y).abs() <= 1e-12 * want_y.abs().max(1.0));
+            let want_t = -2e-4 * omega * omega * r * lambda.sin();
+            assert!(
+                (g[2] - want_t).abs() <= 1e-9 * want_t.abs(),
+                "{} != {want_t}",
+                g[2]
+            );
+        }
+    }
+
+    /// The element places each disc's block on the diagonal of its tangent, skips discs
+    /// without unbalance, and does not act when none has one.
+    #[test]
+    fn element_blocks() {
+        let discs = vec![
+            DiscUnbalance {
+                spool: 0,
+                phase: 0.0,
+                amount: 0.0,
+            },
+            disc(),
+        ];
+        let mut e = UnbalanceElement::new(discs, vec![Some(0); 6], 0);
+        let q = [0.0, 0.0, 0.0, 1e-5, 2e-5, 1e-3];
+        let qd = [0.0, 0.0, 0.0, 0.01, 0.0, 0.5];
+        let qdd = [0.0, 0.0, 0.0, 10.0, -5.0, 30.0];
+        let ctx = ElementContext {
+            t: 0.0,
+            phi: [0.0, 2.0],
+            omega: [300.0, -500.0],
+            accel: [0.0, 1.0],
+        };
+        let (mut f, mut k, mut c, mut m) = ([0.0; 6], [0.0; 36], [0.0; 36], [0.0; 36]);
+        let mut out = ElementResponse {
+            force: &mut f,
+            stiffness: &mut k,
+            damping: &mut c,
+            mass: &mut m,
+        };
+        let x = LocalMotion {
+            q: &q,
+            qd: &qd,
+            qdd: &qdd,
+        };
+        assert!(e.evaluate(&x, &ctx, &mut out));
+        let want = disc().evaluate(
+            [1e-5, 2e-5, 1e-3],
+            [0.01, 0.0, 0.5],
+            [10.0, -5.0, 30.0],
+            2.0,
+            -500.0,
+            1.0,
+        );
+        assert_eq!(&f[..3], &[0.0; 3]);
+        assert_eq!(&f[3..], &want.force);
+        for j in 0..3 {
+            for i in 0..3 {
+                assert_eq!(m[(3 + j) * 6 + 3 + i], want.mass[3 * j + i]);
+                assert_eq!(k[(3 + j) * 6 + 3 + i], want.stiffness[3 * j + i]);
+                assert_eq!(c[(3 + j) * 6 + 3 + i], want.damping[3 * j + i]);
+            }
+        }
+        assert!(m[..18].iter().all(|&v| v == 0.0));
+        e.set_amount(1, 0.0);
+        assert!(!e.active());
+    }
+}
