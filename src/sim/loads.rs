@@ -17,6 +17,7 @@ use faer::Mat;
 use super::inputs::Inputs;
 use crate::contact::RubPlacement;
 use crate::model::{Dof, Model, Structure, TorsionBc};
+use crate::solver::ElementContext;
 use crate::unbalance::{DiscUnbalance, UnbalanceElement};
 
 /// The rub pair's DOFs in the free numbering and the load columns of its forces, and the
@@ -136,18 +137,15 @@ pub(super) fn unbalance_element(model: &Model) -> UnbalanceElement {
     UnbalanceElement::new(discs, dofs, 0)
 }
 
-/// The load amplitudes known before a step, at time t for the given spool angles, speeds and
-/// accelerations: the unbalance forces (zero with the coupling: then they are an element's),
-/// and zero in the rub's columns after them (its forces are solved for in the step).
+/// The load amplitudes known before a step, at the time and spool kinematics of `at`: the
+/// unbalance forces (zero with the coupling: then they are an element's), and zero in the
+/// rub's columns after them (its forces are solved for in the step).
 pub(super) fn external_loads(
     p: &mut Mat<f64>,
     model: &Model,
     inputs: &Inputs,
     coupled: bool,
-    t: f64,
-    phi: [f64; 2],
-    omega: [f64; 2],
-    accel: [f64; 2],
+    at: &ElementContext,
 ) {
     if coupled {
         p.col_as_slice_mut(0).fill(0.0);
@@ -155,9 +153,9 @@ pub(super) fn external_loads(
     }
     for (k, d) in model.discs.iter().enumerate() {
         let r = rotor_index(d.structure);
-        let (w, al) = (omega[r], accel[r]);
-        let ang = phi[r] + d.unbalance_phase_rad;
-        let u = inputs.unbalance_at(k, t);
+        let (w, al) = (at.omega[r], at.accel[r]);
+        let ang = at.phi[r] + d.unbalance_phase_rad;
+        let u = inputs.unbalance_at(k, at.t);
         let (s, c) = ang.sin_cos();
         p[(2 * k, 0)] = u * (w * w * c + al * s);
         p[(2 * k + 1, 0)] = u * (w * w * s - al * c);

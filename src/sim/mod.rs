@@ -332,25 +332,23 @@ impl Simulation {
             self.state.phi[0] + 0.5 * h * (omega0[0] + omega1[0]),
             self.state.phi[1] + 0.5 * h * (omega0[1] + omega1[1]),
         ];
+        let end = ElementContext {
+            t: t1,
+            phi: phi1,
+            omega: omega1,
+            accel,
+        };
         loads::external_loads(
             self.integrator.next_loads(),
             &self.model,
             &self.inputs,
             self.unbalance.is_some(),
-            t1,
-            phi1,
-            omega1,
-            accel,
+            &end,
         );
         let step = Step {
             h,
             omega0,
-            end: ElementContext {
-                t: t1,
-                phi: phi1,
-                omega: omega1,
-                accel,
-            },
+            end,
             acted: self.state.rub.in_contact,
         };
         let mut rub = match &self.rub_dofs {
@@ -406,15 +404,18 @@ impl Simulation {
             check_speed(name, v)?;
         }
         self.state.omega = omega0;
+        let now = ElementContext {
+            t: t0,
+            phi: self.state.phi,
+            omega: omega0,
+            accel: accel0,
+        };
         loads::external_loads(
             &mut self.state.x.p,
             &self.model,
             &self.inputs,
             self.unbalance.is_some(),
-            t0,
-            self.state.phi,
-            omega0,
-            accel0,
+            &now,
         );
         self.state.rub = RubState::default();
         if let Some(g) = self.contact_at_state()
@@ -459,7 +460,7 @@ impl Simulation {
             1.0,
             Par::Seq,
         );
-        self.restart_coupling(t0, omega0, accel0);
+        self.restart_coupling(&now);
         self.inputs_changed = false;
         Ok(())
     }
@@ -468,19 +469,13 @@ impl Simulation {
     /// `M a = B p(a) - D v - K u`. From the accelerations without them, iterate
     /// `a += M^-1 B_c (p_c(a) - p_c)` to a fixed point (a contraction by about
     /// `U^2 / (m I_p)`, 1e-4 at the paper's unbalances: three or four passes).
-    fn restart_coupling(&mut self, t0: f64, omega0: [f64; 2], accel0: [f64; 2]) {
+    fn restart_coupling(&mut self, now: &ElementContext) {
         let Some(el) = self.unbalance.as_mut() else {
             return;
         };
         for k in 0..el.discs().len() {
-            el.set_amount(k, self.inputs.unbalance_at(k, t0));
+            el.set_amount(k, self.inputs.unbalance_at(k, now.t));
         }
-        let ctx = ElementContext {
-            t: t0,
-            phi: self.state.phi,
-            omega: omega0,
-            accel: accel0,
-        };
         let cols = 3 * el.discs().len();
         let f = &mut self.restart_forces;
         f.resize(cols, 0.0);
@@ -490,7 +485,7 @@ impl Simulation {
                 x.u.col_as_slice(0),
                 x.v.col_as_slice(0),
                 x.a.col_as_slice(0),
-                &ctx,
+                now,
                 f,
             );
             let p = &mut x.p.col_as_slice_mut(0)[..cols];
