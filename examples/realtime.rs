@@ -1,5 +1,6 @@
 //! Real-time factor of the Table 2 case (LP 3000 rev/min, HP = -1.7 x LP, default parameters)
-//! through the public `Simulation` API, on one thread, with and without the rub law.
+//! through the public `Simulation` API, on one thread, with and without the rub law, each with
+//! and without the unbalance's lateral-torsional coupling (`model.unbalance_coupling`).
 //!
 //! Usage: `realtime [SECONDS] [--steady]` (default 5 s of simulated time, started from rest;
 //! `--steady` starts from the linear steady unbalance response instead). The communication step
@@ -7,8 +8,9 @@
 //! `solver.step`. The real-time factor is simulated seconds / wall seconds of the `advance`
 //! calls (building the model and the first factorisation are timed separately).
 //!
-//! The two cases advance in alternating blocks of 0.1 s of simulated time, each block timed on
-//! its own, so that both see the same machine load and their ratio is a fair one.
+//! The four cases advance in turn in blocks of 0.1 s of simulated time (the order rotating),
+//! each block timed on its own, so that all see the same machine load and their ratios are
+//! fair ones.
 
 use std::error::Error;
 use std::time::{Duration, Instant};
@@ -27,6 +29,7 @@ const BLOCK: usize = 100;
 
 struct Case {
     rub: bool,
+    coupled: bool,
     sim: Simulation,
     build: Duration,
     wall: Duration,
@@ -35,15 +38,17 @@ struct Case {
 }
 
 impl Case {
-    fn new(rub: bool, steady: bool) -> Result<Self, Box<dyn Error>> {
+    fn new(rub: bool, coupled: bool, steady: bool) -> Result<Self, Box<dyn Error>> {
         let mut config = SimConfig::new(Geometry::default_model());
         config.rub_enabled = rub;
+        config.unbalance_coupling = coupled;
         config.start_steady = steady;
         let start = Instant::now();
         let inputs = InputValues::from_geometry(&config.geometry, [LP_SPEED, ETA * LP_SPEED]);
         let sim = Simulation::new(config, 0.0, inputs)?;
         Ok(Case {
             rub,
+            coupled,
             sim,
             build: start.elapsed(),
             wall: Duration::ZERO,
@@ -85,7 +90,12 @@ fn main() -> Result<(), Box<dyn Error>> {
             }
         }
     }
-    let mut cases = [Case::new(false, steady)?, Case::new(true, steady)?];
+    let mut cases = [
+        Case::new(false, false, steady)?,
+        Case::new(true, false, steady)?,
+        Case::new(false, true, steady)?,
+        Case::new(true, true, steady)?,
+    ];
     let step = cases[0].sim.config().step;
     // The same sub-step count as `Simulation::advance`.
     let nsub = ((COMM_STEP / step) - 1e-9).ceil().max(1.0) as usize;
@@ -95,9 +105,9 @@ fn main() -> Result<(), Box<dyn Error>> {
 
     for (b, k0) in (0..comm_points).step_by(BLOCK).enumerate() {
         let k1 = (k0 + BLOCK).min(comm_points);
-        // Alternate which case goes first.
-        let order = if b % 2 == 0 { [0, 1] } else { [1, 0] };
-        for i in order {
+        // Rotate which case goes first.
+        for j in 0..cases.len() {
+            let i = (b + j) % cases.len();
             cases[i].advance(k0, k1)?;
         }
     }
@@ -109,13 +119,17 @@ fn main() -> Result<(), Box<dyn Error>> {
         if steady { "the steady state" } else { "rest" },
     );
     println!(
-        "case       build_s    wall_s  rt_factor     steps  us_per_step   contact_%   max_normal_N"
+        "case               build_s    wall_s  rt_factor     steps  us_per_step   contact_%   max_normal_N"
     );
     for c in &cases {
         let wall = c.wall.as_secs_f64();
         println!(
-            "{:<8} {:>9.4} {:>9.3} {:>10.2} {:>9} {:>12.3} {:>11.1} {:>14.3}",
-            if c.rub { "rub" } else { "no-rub" },
+            "{:<16} {:>9.4} {:>9.3} {:>10.2} {:>9} {:>12.3} {:>11.1} {:>14.3}",
+            format!(
+                "{}{}",
+                if c.rub { "rub" } else { "no-rub" },
+                if c.coupled { "/coupled" } else { "" }
+            ),
             c.build.as_secs_f64(),
             wall,
             simulated / wall,
@@ -125,13 +139,20 @@ fn main() -> Result<(), Box<dyn Error>> {
             c.max_normal_force,
         );
     }
+    let w = |i: usize| cases[i].wall.as_secs_f64();
     println!(
-        "rub / no-rub time per internal step: {:.3}",
-        cases[1].wall.as_secs_f64() / cases[0].wall.as_secs_f64()
+        "rub / no-rub time per internal step: {:.3} uncoupled, {:.3} coupled",
+        w(1) / w(0),
+        w(3) / w(2)
     );
     println!(
-        "(contact_% is the share of communication points in contact; the cases ran in \
-         alternating blocks of {BLOCK} communication steps)"
+        "coupled / uncoupled time per internal step: {:.3} no-rub, {:.3} rub",
+        w(2) / w(0),
+        w(3) / w(1)
+    );
+    println!(
+        "(contact_% is the share of communication points in contact; the cases ran in turn, \
+         in blocks of {BLOCK} communication steps)"
     );
     Ok(())
 }

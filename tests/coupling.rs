@@ -158,8 +158,7 @@ fn the_drives_supply_what_the_damping_dissipates() {
         );
         s.advance(1.5).unwrap();
         let m = Window::of(omega, 50).mean(&mut s, |s| {
-            let drive =
-                s.drive_torque(Structure::Lp) * LP + s.drive_torque(Structure::Hp) * HP;
+            let drive = s.drive_torque(Structure::Lp) * LP + s.drive_torque(Structure::Hp) * HP;
             vec![drive, s.damping_power()]
         });
         let (drive, dissipated) = (m[0], m[1]);

@@ -7,7 +7,8 @@
 //! those types:
 //! - `y = A x`: `y_i = A_i0 x_0`, then `y_i += A_ij x_j` for j = 1, 2, ... (column updates;
 //!   IEEE addition commutes, so the operand order within one addition does not matter);
-//!   `C = A B` column by column so;
+//!   `C = A B` column by column so, skipping the zero entries of B (the same bits but for the
+//!   sign of a zero result);
 //! - `|x|^2`: for 2, 3 and 4 entries `x0^2 + x1^2`, `(x0^2 + x1^2) + x2^2`,
 //!   `(x0^2 + x2^2) + (x1^2 + x3^2)`; otherwise eight partial sums over blocks of eight,
 //!   combined as `(s0 + s4) + (s1 + s5) + (s2 + s6) + (s3 + s7)`, then the remaining squares
@@ -71,33 +72,25 @@ fn gemv_sized(y: &mut [f64], a: &[f64], x: &[f64], rows: usize, cols: usize) {
 }
 
 /// `C = A B` for A with `rows` rows and `inner` columns, B with `inner` rows; all column-major,
-/// C and B with as many columns as `c.len() / rows`.
+/// C and B with as many columns as `c.len() / rows`. Column by column in the order of `gemv`,
+/// skipping B's zero entries (a skipped term adds a signed zero: the sums are the same but for
+/// the sign of a zero), so that a mostly-zero B (an element's block-sparse tangent) costs only
+/// its nonzeros.
 pub fn gemm(c: &mut [f64], a: &[f64], rows: usize, inner: usize, b: &[f64]) {
     if rows == 0 {
         return;
     }
-    if inner == 0 {
-        c.fill(0.0);
-        return;
-    }
     let cols = c.len() / rows;
-    if rows == inner && rows == cols {
-        sized!(rows, |n| gemm_sized(c, a, b, n, n, n))
-    } else {
-        gemm_sized(c, a, b, rows, inner, cols)
-    }
-}
-
-#[inline(always)]
-fn gemm_sized(c: &mut [f64], a: &[f64], b: &[f64], rows: usize, inner: usize, cols: usize) {
     for j in 0..cols {
-        gemv_sized(
-            &mut c[j * rows..(j + 1) * rows],
-            a,
-            &b[j * inner..(j + 1) * inner],
-            rows,
-            inner,
-        );
+        let y = &mut c[j * rows..(j + 1) * rows];
+        y.fill(0.0);
+        for (k, &bk) in b[j * inner..(j + 1) * inner].iter().enumerate() {
+            if bk != 0.0 {
+                for (yi, ai) in y.iter_mut().zip(&a[k * rows..(k + 1) * rows]) {
+                    *yi += ai * bk;
+                }
+            }
+        }
     }
 }
 
@@ -263,6 +256,12 @@ mod tests {
         x.iter().map(|v| v.to_bits()).collect()
     }
 
+    /// Bits with the sign of a zero dropped (`gemm` skips zero terms, which could only flip
+    /// it; a zero is added to the Jacobian's entries, where the sign is lost).
+    fn unsigned(x: &[f64]) -> Vec<u64> {
+        x.iter().map(|v| (v + 0.0).to_bits()).collect()
+    }
+
     fn check<const N: usize>(rng: &mut Rng)
     where
         Const<N>: DimMin<Const<N>, Output = Const<N>>,
@@ -276,7 +275,7 @@ mod tests {
             assert_eq!(bits(&y), bits((a * x).as_slice()), "A x, order {N}");
             let mut c = vec![0.0; N * N];
             gemm(&mut c, a.as_slice(), N, N, b.as_slice());
-            assert_eq!(bits(&c), bits((a * b).as_slice()), "A B, order {N}");
+            assert_eq!(unsigned(&c), unsigned((a * b).as_slice()), "A B, order {N}");
             assert_eq!(norm(x.as_slice()).to_bits(), x.norm().to_bits(), "|x|, {N}");
             let mut lu = a.as_slice().to_vec();
             let mut swaps = vec![0; N];
@@ -308,7 +307,7 @@ mod tests {
             assert_eq!(bits(&y), bits((a * x).as_slice()), "A x, {R} x {C}");
             let mut c = vec![0.0; R * R];
             gemm(&mut c, a.as_slice(), R, C, b.as_slice());
-            assert_eq!(bits(&c), bits((a * b).as_slice()), "A B, {R} x {C}");
+            assert_eq!(unsigned(&c), unsigned((a * b).as_slice()), "A B, {R} x {C}");
         }
     }
 

@@ -178,11 +178,10 @@ pub(super) struct Condensed {
     qdd: Vec<f64>,
     /// `P_e` side by side: m x (total coordinates), column-major.
     p: Vec<f64>,
-    /// One element's `K + c1 C + c0 M` (n_e x n_e), and it gathered to the union (n_e x m).
+    /// One element's `K + c1 C + c0 M` (n_e x n_e), and `P_e` times it (m x n_e).
     tangent: Vec<f64>,
     tg: Vec<f64>,
-    /// `P_e T_e G_e` and the Jacobian (m x m), and the LU row swaps (m).
-    prod: Vec<f64>,
+    /// The Jacobian (m x m), and the LU row swaps (m).
     jac: Vec<f64>,
     swaps: Vec<usize>,
 }
@@ -245,7 +244,6 @@ impl Condensed {
         self.p.resize(m * local, 0.0);
         self.tangent.resize(widest * widest, 0.0);
         self.tg.resize(widest * m, 0.0);
-        self.prod.resize(m * m, 0.0);
         self.jac.resize(m * m, 0.0);
         self.swaps.resize(m, 0);
         Ok(())
@@ -469,18 +467,21 @@ impl Condensed {
             {
                 *t = k + cc * lin.c1 + mm * lin.c0;
             }
-            let tg = &mut self.tg[..ne * m];
-            tg.fill(0.0);
+            let pe = &self.p[c.start * m..c.end * m];
+            // P_e T_e G_e as (P_e T_e) G_e, over T_e's nonzeros only (the unbalances' tangent
+            // is mostly zero: `gemm` skips zeros); the product's columns go straight to the
+            // union's.
+            let pt = &mut self.tg[..ne * m];
+            gemm(pt, pe, m, ne, t);
             for (j, k) in c.clone().enumerate() {
                 if let Some(u) = self.union.local[k] {
-                    for i in 0..ne {
-                        tg[u * ne + i] += t[j * ne + i];
+                    for (jac, p) in self.jac[u * m..(u + 1) * m]
+                        .iter_mut()
+                        .zip(&pt[j * m..(j + 1) * m])
+                    {
+                        *jac += p;
                     }
                 }
-            }
-            gemm(&mut self.prod, &self.p[c.start * m..c.end * m], m, ne, tg);
-            for (j, p) in self.jac.iter_mut().zip(&self.prod) {
-                *j += p;
             }
         }
     }
