@@ -61,12 +61,16 @@ fn main() {
         "src/vars/vr.rs",
         "src/model/geometry.rs",
         "data/default-geometry.json",
+        "data/engine-scale-geometry.json",
     ] {
         println!("cargo:rerun-if-changed={f}");
     }
 
     let g = geometry::Geometry::from_json(geometry::DEFAULT_GEOMETRY_JSON)
         .unwrap_or_else(|e| panic!("data/default-geometry.json: {e}"));
+    // The engine-scale geometry is bundled too (a `model.geometry` name that needs no file).
+    geometry::Geometry::from_json(geometry::ENGINE_SCALE_GEOMETRY_JSON)
+        .unwrap_or_else(|e| panic!("data/engine-scale-geometry.json: {e}"));
     assert!(
         vr::fits(&table::INTERFACE),
         "the interface's sizes exceed the value-reference blocks of src/vars/vr.rs"

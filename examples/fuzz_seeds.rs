@@ -13,7 +13,7 @@ use dual_rotor_casing::fmi2::ffi::*;
 use dual_rotor_casing::fmi2::harness::Fmu;
 use dual_rotor_casing::fmi2::state;
 use dual_rotor_casing::fmi2::*;
-use dual_rotor_casing::model::geometry::DEFAULT_GEOMETRY_JSON;
+use dual_rotor_casing::model::geometry::{DEFAULT_GEOMETRY_JSON, ENGINE_SCALE_GEOMETRY_JSON};
 use dual_rotor_casing::model::samples::{friswell_5_9_1, friswell_5_9_9};
 use dual_rotor_casing::model::{Geometry, TorsionBc};
 use dual_rotor_casing::vars::GUID;
@@ -101,6 +101,10 @@ fn geometries() -> Vec<(&'static str, String)> {
     assert_ne!(negative, DEFAULT_GEOMETRY_JSON);
     vec![
         ("ok-default.json", DEFAULT_GEOMETRY_JSON.to_string()),
+        (
+            "ok-engine-scale.json",
+            ENGINE_SCALE_GEOMETRY_JSON.to_string(),
+        ),
         ("ok-free-free.json", free_free.to_json()),
         ("ok-no-point-mass.json", no_point_mass.to_json()),
         ("ok-refined.json", g.refined(2).to_json()),

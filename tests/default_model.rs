@@ -1,5 +1,7 @@
 //! The default dual-rotor-casing model against the paper (Ma et al. 2018) and against itself:
-//! Table 1 frequencies, the Table 2 rub case, Campbell behaviour and mesh convergence.
+//! Table 1 frequencies, the Table 2 rub case, Campbell behaviour and mesh convergence. Claims
+//! that hold for both shipped geometries (the default paper-fit one and the engine-scale one)
+//! are checked on both, each with its own design tolerance.
 
 use dual_rotor_casing::analysis::campbell::{campbell, speed_range};
 use dual_rotor_casing::analysis::modal::{ModeType, Speeds, Whirl, first_modes, modes};
@@ -13,27 +15,46 @@ fn rel(a: f64, b: f64) -> f64 {
     (a - b).abs() / b.abs()
 }
 
+/// The shipped geometries with their undamped Table 1 design tolerance: the default
+/// (paper-fit) design is within 0.14 %, under the 0.3 % it was designed to; the engine-scale
+/// design within 0.04 %, under 0.1 %.
+fn shipped() -> [(&'static str, Geometry, f64); 2] {
+    [
+        ("default", Geometry::default_model(), 3e-3),
+        ("engine-scale", Geometry::engine_scale(), 1e-3),
+    ]
+}
+
+fn build(g: &Geometry) -> Model {
+    Model::build(g, ModelOptions::from_geometry(g)).unwrap()
+}
+
 #[test]
 fn first_six_frequencies_match_table1_within_3_percent() {
-    let model = Model::default_model();
-    let m = first_modes(&model, Speeds::from_rpm_ratio(0.0, -1.7), 6).unwrap();
+    for (name, g, undamped_tol) in shipped() {
+        first_six_match_table1(name, &build(&g), undamped_tol);
+    }
+}
+
+fn first_six_match_table1(name: &str, model: &Model, undamped_tol: f64) {
+    let m = first_modes(model, Speeds::from_rpm_ratio(0.0, -1.7), 6).unwrap();
     assert_eq!(m.len(), 6);
     // The same model without damping gives the undamped natural frequencies.
     let mut undamped_model = model.clone();
     undamped_model.c = faer::Mat::zeros(model.n(), model.n());
     let u = first_modes(&undamped_model, Speeds::from_rpm_ratio(0.0, -1.7), 6).unwrap();
     for ((mode, undamped), paper) in m.iter().zip(&u).zip(TABLE1) {
-        // The paper's 3 % is its own MATLAB-versus-ANSYS agreement; the default geometry was
-        // designed to land far closer (0.04 % in an independent FE), so 3 % is the spec for
-        // the damped frequencies and 0.1 % the design for the undamped ones.
+        // The paper's 3 % is its own MATLAB-versus-ANSYS agreement; the shipped geometries were
+        // designed to land far closer, so 3 % is the spec for the damped frequencies and
+        // `undamped_tol` the design for the undamped ones.
         assert!(
             rel(mode.frequency_hz, paper) < 0.03,
-            "{} vs {paper}",
+            "{name}: {} vs {paper}",
             mode.frequency_hz
         );
         assert!(
-            rel(undamped.frequency_hz, paper) < 1e-3,
-            "undamped {} vs {paper}",
+            rel(undamped.frequency_hz, paper) < undamped_tol,
+            "{name}: undamped {} vs {paper}",
             undamped.frequency_hz
         );
         assert_eq!(
@@ -96,9 +117,21 @@ fn table2_case_rubs_in_the_linear_response() {
 
 #[test]
 fn torsion_frequencies_are_flat_and_whirl_splits_with_speed() {
-    let model = Model::default_model();
+    // How far the first pair splits by 3000 rev/min depends on the discs' polar inertia: the
+    // default design has weak gyroscopics (it puts the LP line's first forward resonance near
+    // 2300 rev/min): forward rises by 14 % (eta = -1.7) and 37 % (+1.7), backward falls by 24 %
+    // and 32 %; the engine-scale discs give 43-66 % and 37-41 %.
+    for (name, g, rise) in [
+        ("default", Geometry::default_model(), 1.1),
+        ("engine-scale", Geometry::engine_scale(), 1.2),
+    ] {
+        flat_torsion_and_whirl_split(name, &build(&g), rise);
+    }
+}
+
+fn flat_torsion_and_whirl_split(name: &str, model: &Model, rise: f64) {
     for eta in [1.7, -1.7] {
-        let pts = campbell(&model, eta, &speed_range(0.0, 3000.0, 250.0), 8).unwrap();
+        let pts = campbell(model, eta, &speed_range(0.0, 3000.0, 250.0), 8).unwrap();
         let torsion = |k: usize, s: Structure| -> Vec<f64> {
             pts.iter()
                 .map(|p| {
@@ -115,7 +148,7 @@ fn torsion_frequencies_are_flat_and_whirl_splits_with_speed() {
             let f = torsion(0, s);
             for v in &f {
                 // Linear torsion does not couple to the gyroscopic (lateral) terms at all.
-                assert!(rel(*v, f[0]) < 1e-9, "{s} torsion moves: {f:?}");
+                assert!(rel(*v, f[0]) < 1e-9, "{name}: {s} torsion moves: {f:?}");
             }
         }
         // The first lateral pair: backward falls, forward rises, monotonically with speed.
@@ -132,10 +165,19 @@ fn torsion_frequencies_are_flat_and_whirl_splits_with_speed() {
         };
         let (fw, bw) = (first(Whirl::Forward), first(Whirl::Backward));
         for i in 1..pts.len() {
-            assert!(fw[i] > fw[i - 1], "eta {eta}: forward not rising: {fw:?}");
-            assert!(bw[i] < bw[i - 1], "eta {eta}: backward not falling: {bw:?}");
+            assert!(
+                fw[i] > fw[i - 1],
+                "{name} eta {eta}: forward not rising: {fw:?}"
+            );
+            assert!(
+                bw[i] < bw[i - 1],
+                "{name} eta {eta}: backward not falling: {bw:?}"
+            );
         }
-        assert!(fw.last().unwrap() / fw[0] > 1.2 && bw.last().unwrap() / bw[0] < 0.8);
+        assert!(
+            fw.last().unwrap() / fw[0] > rise && bw.last().unwrap() / bw[0] < 0.8,
+            "{name} eta {eta}: forward {fw:?}, backward {bw:?}"
+        );
     }
 }
 
@@ -186,9 +228,14 @@ fn mesh_refinement_changes_first_six_by_less_than_one_percent() {
 
 #[test]
 fn free_free_torsion_option_has_no_rigid_body_mode() {
-    let g = Geometry::default_model();
+    for (name, g, _) in shipped() {
+        free_free_torsion(name, &g);
+    }
+}
+
+fn free_free_torsion(name: &str, g: &Geometry) {
     let model = Model::build(
-        &g,
+        g,
         ModelOptions {
             casing: CasingModel::Beam,
             torsion: TorsionBc::FreeFree,
@@ -198,35 +245,50 @@ fn free_free_torsion_option_has_no_rigid_body_mode() {
     let m = modes(&model, Speeds::from_rpm_ratio(0.0, 1.7)).unwrap();
     assert!(
         m[0].frequency_hz > 1.0,
-        "a rigid-body mode survived: {} Hz",
+        "{name}: a rigid-body mode survived: {} Hz",
         m[0].frequency_hz
     );
-    // Independent estimate: the two LP discs on the massless shaft, torsional stiffness of the
+    // Independent estimates: the two LP discs on the massless shaft, torsional stiffness of the
     // elements in series, omega^2 = k (1/Ip1 + 1/Ip2). The shaft's own polar inertia lowers the
-    // FE value a little, so the FE lies just below the estimate.
+    // FE value, so the FE lies below that estimate, and above the same estimate with the
+    // shaft's whole polar inertia lumped half on each disc (more inertia where the mode moves
+    // most). The engine-scale discs carry far more inertia than the shaft, so there the FE
+    // lies within 3 % of the first estimate; the default's light LP turbine drum (Ip
+    // 0.00085 kg m2, the shaft 0.00047) puts it 3.4 % below.
     let steel = &g.materials["steel"];
     let shear = steel.e_pa / (2.0 * (1.0 + steel.nu.unwrap()));
+    let polar = |e: &dual_rotor_casing::model::geometry::ElementSpec| {
+        std::f64::consts::PI / 32.0 * (e.outer_diameter_m.powi(4) - e.inner_diameter_m.powi(4))
+    };
     let flexibility: f64 =
         g.lp.elements
             .iter()
-            .map(|e| {
-                let j = std::f64::consts::PI / 32.0
-                    * (e.outer_diameter_m.powi(4) - e.inner_diameter_m.powi(4));
-                e.count as f64 * e.length_m / (shear * j)
-            })
+            .map(|e| e.count as f64 * e.length_m / (shear * polar(e)))
+            .sum();
+    let shaft: f64 =
+        g.lp.elements
+            .iter()
+            .map(|e| e.count as f64 * e.length_m * steel.rho_kg_per_m3 * polar(e))
             .sum();
     let (ip1, ip2) = (g.discs[0].ip_kg_m2, g.discs[1].ip_kg_m2);
-    let estimate = ((1.0 / ip1 + 1.0 / ip2) / flexibility).sqrt() / (2.0 * std::f64::consts::PI);
+    let hz = |a: f64, b: f64| ((1.0 / a + 1.0 / b) / flexibility).sqrt() / std::f64::consts::TAU;
+    let (estimate, lumped) = (hz(ip1, ip2), hz(ip1 + shaft / 2.0, ip2 + shaft / 2.0));
     let lp_t = m
         .iter()
         .find(|x| x.mode_type == ModeType::Torsional && x.structure == Structure::Lp)
         .unwrap();
     let f = lp_t.eigenvalue.norm() / (2.0 * std::f64::consts::PI);
     assert!(
-        f < estimate && f > 0.97 * estimate,
-        "LP free-free torsion {f} Hz, estimate {estimate} Hz"
+        f < estimate && f > lumped,
+        "{name}: LP free-free torsion {f} Hz, estimates {lumped} and {estimate} Hz"
     );
-    assert_eq!(model.n(), Model::default_model().n() + 2);
+    if name == "engine-scale" {
+        assert!(
+            f > 0.97 * estimate,
+            "{name}: LP free-free torsion {f} Hz, estimate {estimate} Hz"
+        );
+    }
+    assert_eq!(model.n(), build(g).n() + 2);
 }
 
 #[test]

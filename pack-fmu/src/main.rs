@@ -12,7 +12,7 @@ use std::io::Write;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use dual_rotor_casing::model::geometry::DEFAULT_GEOMETRY_JSON;
+use dual_rotor_casing::model::geometry::{DEFAULT_GEOMETRY_JSON, ENGINE_SCALE_GEOMETRY_JSON};
 use dual_rotor_casing::vars::table::{Causality, Type, VarSpec};
 use dual_rotor_casing::vars::{GUID, MODEL_DESCRIPTION, MODEL_IDENTIFIER};
 use zip::write::SimpleFileOptions;
@@ -80,12 +80,17 @@ fn pack(so: &[u8]) -> zip::result::ZipResult<Vec<u8>> {
         .last_modified_time(DateTime::default());
     let so_name = format!("binaries/linux64/{MODEL_IDENTIFIER}.so");
     let doc = documentation();
-    let entries: [(&str, &[u8], u32); 4] = [
+    let entries: [(&str, &[u8], u32); 5] = [
         ("modelDescription.xml", MODEL_DESCRIPTION.as_bytes(), 0o644),
         (&so_name, so, 0o755),
         (
             "resources/default-geometry.json",
             DEFAULT_GEOMETRY_JSON.as_bytes(),
+            0o644,
+        ),
+        (
+            "resources/engine-scale-geometry.json",
+            ENGINE_SCALE_GEOMETRY_JSON.as_bytes(),
             0o644,
         ),
         ("documentation/index.html", doc.as_bytes(), 0o644),
@@ -167,8 +172,12 @@ and a high-pressure rotor (Timoshenko beams carrying rigid discs) on bearings, i
 casing, with a rub law (penalty contact and Coulomb friction) between disc 1 and the casing. The
 FMU integrates the equations of motion with an implicit (HHT / Newmark) method, sub-stepping each
 communication step. GUID <code>{guid}</code>.</p>
-<p>The structure is read from a geometry file: by default <code>resources/default-geometry.json</code>;
-set the parameter <code>model.geometry</code> to use another one (its node and disc counts must match
+<p>The structure is read from a geometry file: by default <code>resources/default-geometry.json</code>,
+the paper-fit design, which reproduces the paper's speed-dependent rub study (a light rotor with thin
+walls). <code>model.geometry</code> = <code>engine-scale-geometry.json</code> selects the second shipped
+geometry, <code>resources/engine-scale-geometry.json</code>: plausible engine-scale sections and masses,
+for system-level engine models; it matches Table 1 too but rubs only near 3000 rev/min. Set
+<code>model.geometry</code> to an absolute path to use another file (its node and disc counts must match
 the interface). Units are SI.</p>
 <h2>Inputs</h2>
 <table>

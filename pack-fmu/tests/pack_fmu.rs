@@ -35,6 +35,7 @@ fn archive_layout() {
             "documentation/index.html",
             "modelDescription.xml",
             "resources/default-geometry.json",
+            "resources/engine-scale-geometry.json",
         ]
     );
     let mut read = |name: &str| {
@@ -56,8 +57,16 @@ fn archive_layout() {
         read("resources/default-geometry.json"),
         dual_rotor_casing::model::geometry::DEFAULT_GEOMETRY_JSON.as_bytes()
     );
+    assert_eq!(
+        read("resources/engine-scale-geometry.json"),
+        dual_rotor_casing::model::geometry::ENGINE_SCALE_GEOMETRY_JSON.as_bytes()
+    );
     let html = String::from_utf8(read("documentation/index.html")).unwrap();
     assert!(html.contains("lp.speed") && html.contains(dual_rotor_casing::vars::GUID));
+    assert!(
+        html.contains("default-geometry.json") && html.contains("engine-scale-geometry.json"),
+        "the documentation names both shipped geometries"
+    );
     assert!(
         !html.contains("http"),
         "the documentation links to nothing external"

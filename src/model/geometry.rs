@@ -333,8 +333,19 @@ pub const MAX_ELEMENTS: usize = 1000;
 /// Largest geometry file read (bytes); the default is about 6 kB.
 pub const MAX_FILE_BYTES: u64 = 16 << 20;
 
-/// The default geometry shipped with the crate (`data/default-geometry.json`).
+/// The default geometry shipped with the crate (`data/default-geometry.json`): the paper-fit
+/// design, which reproduces the paper's speed-dependent rub study.
 pub const DEFAULT_GEOMETRY_JSON: &str = include_str!("../../data/default-geometry.json");
+
+/// The default geometry's file name in the FMU's resources (`model.geometry`'s start value).
+pub const DEFAULT_GEOMETRY_FILE: &str = "default-geometry.json";
+
+/// The engine-scale geometry shipped beside the default (`data/engine-scale-geometry.json`):
+/// plausible engine-scale sections and masses, Table 1 matched, rub only near 3000 rev/min.
+pub const ENGINE_SCALE_GEOMETRY_JSON: &str = include_str!("../../data/engine-scale-geometry.json");
+
+/// The engine-scale geometry's file name in the FMU's resources.
+pub const ENGINE_SCALE_GEOMETRY_FILE: &str = "engine-scale-geometry.json";
 
 impl Geometry {
     /// Parse and validate geometry JSON text.
@@ -372,6 +383,12 @@ impl Geometry {
     /// The default dual-rotor-casing geometry.
     pub fn default_model() -> Self {
         Self::from_json(DEFAULT_GEOMETRY_JSON).expect("the bundled default geometry is valid")
+    }
+
+    /// The engine-scale dual-rotor-casing geometry (`data/engine-scale-geometry.json`).
+    pub fn engine_scale() -> Self {
+        Self::from_json(ENGINE_SCALE_GEOMETRY_JSON)
+            .expect("the bundled engine-scale geometry is valid")
     }
 
     pub fn to_json(&self) -> String {

@@ -5,11 +5,11 @@
 use std::fmt;
 use std::path::{Path, PathBuf};
 
-use super::default_geometry;
 use super::params::Params;
 use super::spec_of;
 use super::table::{Axis, BEARINGS, CASING_NODES, DISCS, Fixed, HP_NODES, LP_NODES, Tunable, Var};
 use super::value::Value;
+use super::{default_geometry, engine_scale_geometry};
 use crate::model::Structure;
 use crate::model::geometry::{self, CasingModel, Geometry, TorsionBc};
 use crate::sim::{SimConfig, SimError, Simulation};
@@ -24,15 +24,21 @@ pub enum Resources {
     Unusable(String),
 }
 
-/// The bundled default geometry stands in for a missing default file.
+/// A bundled geometry stands in for a shipped geometry's missing file.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Fallback {
     pub why: String,
+    /// Which bundled geometry: `default` or `engine-scale`.
+    pub bundled: &'static str,
 }
 
 impl fmt::Display for Fallback {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{}; using the bundled default geometry", self.why)
+        write!(
+            f,
+            "{}; using the bundled {} geometry",
+            self.why, self.bundled
+        )
     }
 }
 
@@ -162,8 +168,9 @@ fn check_sizes(name: &str, g: &Geometry) -> Result<(), GeometryFileError> {
 
 impl Params {
     /// The geometry file that `model.geometry` names: an absolute path, or a name in the
-    /// FMU's resources. The default name needs no file: the same geometry is bundled in the
-    /// binary, and stands in (reported to `fallback`) when the resources lack it.
+    /// FMU's resources. The shipped names (the default and the engine-scale geometry) need no
+    /// file: the same geometries are bundled in the binary, and stand in (reported to
+    /// `fallback`) when the resources lack them.
     fn geometry_file(
         &self,
         resources: &Resources,
@@ -173,9 +180,19 @@ impl Params {
         let name = self.string(var).to_string();
         let default =
             spec_of(var).is_some_and(|s| matches!(&s.start, Some(Value::Str(d)) if *d == name));
-        let mut bundled = |why: String| {
-            fallback(Fallback { why });
-            default_geometry().clone()
+        let shipped: Option<(&'static str, &'static Geometry)> = if default {
+            Some(("default", default_geometry()))
+        } else if name == geometry::ENGINE_SCALE_GEOMETRY_FILE {
+            Some(("engine-scale", engine_scale_geometry()))
+        } else {
+            None
+        };
+        let mut bundled = |(which, g): (&'static str, &'static Geometry), why: String| {
+            fallback(Fallback {
+                why,
+                bundled: which,
+            });
+            g.clone()
         };
         let load = |file: &Path| {
             Geometry::from_file(file).map_err(|error| GeometryFileError::Load {
@@ -188,19 +205,20 @@ impl Params {
         if path.is_absolute() {
             return load(&path);
         }
-        match resources {
-            Resources::Dir(dir) => {
+        match (resources, shipped) {
+            (Resources::Dir(dir), shipped) => {
                 let file = dir.join(&path);
-                if default && !file.is_file() {
-                    Ok(bundled(format!("{} does not exist", file.display())))
-                } else {
-                    load(&file)
+                match shipped {
+                    Some(s) if !file.is_file() => {
+                        Ok(bundled(s, format!("{} does not exist", file.display())))
+                    }
+                    _ => load(&file),
                 }
             }
-            Resources::None if default => Ok(default_geometry().clone()),
-            Resources::None => Err(GeometryFileError::NoResources { name }),
-            Resources::Unusable(why) if default => Ok(bundled(why.clone())),
-            Resources::Unusable(why) => Err(GeometryFileError::Resources {
+            (Resources::None, Some((_, g))) => Ok(g.clone()),
+            (Resources::None, None) => Err(GeometryFileError::NoResources { name }),
+            (Resources::Unusable(why), Some(s)) => Ok(bundled(s, why.clone())),
+            (Resources::Unusable(why), None) => Err(GeometryFileError::Resources {
                 name,
                 why: why.clone(),
             }),
@@ -347,6 +365,20 @@ mod tests {
         let r = Resources::Unusable("no folder".into());
         assert!(p.geometry(&r, &mut |f| warned.push(f.to_string())).is_ok());
         assert_eq!(warned, ["no folder; using the bundled default geometry"]);
+        set(
+            &mut p,
+            "model.geometry",
+            Value::Str("engine-scale-geometry.json".into()),
+        );
+        let g = p.geometry(&Resources::None, &mut |_| {}).unwrap();
+        assert_eq!(g, *engine_scale_geometry());
+        assert_ne!(g, *default_geometry());
+        warned.clear();
+        assert!(p.geometry(&r, &mut |f| warned.push(f.to_string())).is_ok());
+        assert_eq!(
+            warned,
+            ["no folder; using the bundled engine-scale geometry"]
+        );
         set(&mut p, "model.geometry", Value::Str("mine.json".into()));
         let e = p.geometry(&Resources::None, &mut |_| {}).unwrap_err();
         assert!(matches!(e, GeometryFileError::NoResources { .. }), "{e}");

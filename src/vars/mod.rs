@@ -97,3 +97,13 @@ pub fn spec_of(var: Var) -> Option<&'static VarSpec> {
 pub fn default_geometry() -> &'static Geometry {
     &interface().geometry
 }
+
+/// The engine-scale geometry bundled in the binary (`data/engine-scale-geometry.json`).
+pub fn engine_scale_geometry() -> &'static Geometry {
+    static ENGINE_SCALE: OnceLock<Geometry> = OnceLock::new();
+    // build.rs parsed the same text: the build fails before a binary with a bad one exists.
+    ENGINE_SCALE.get_or_init(|| {
+        Geometry::from_json(geometry::ENGINE_SCALE_GEOMETRY_JSON)
+            .expect("the bundled engine-scale geometry is valid")
+    })
+}

@@ -373,10 +373,13 @@ pub fn table(g: &Geometry, sizes: &Sizes) -> Vec<VarSpec> {
         Type::String,
         Causality::Parameter,
         Variability::Fixed,
-        Some(Value::Str("default-geometry.json".into())),
+        Some(Value::Str(super::geometry::DEFAULT_GEOMETRY_FILE.into())),
         None,
         None,
-        "geometry file: a name in the FMU's resources/ or an absolute path".into(),
+        "geometry file: a name in the FMU's resources/ or an absolute path; shipped: \
+         default-geometry.json (paper-fit: reproduces the paper's rub study), \
+         engine-scale-geometry.json (engine-scale sections and masses, rubs only near 3000 rev/min)"
+            .into(),
     );
 
     // Outputs.

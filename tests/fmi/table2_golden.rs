@@ -2,7 +2,9 @@
 //! 20 ms over 0.6 s (contact included), through the C API. The expected bits were recorded
 //! before the code was restructured into its current layers (`tests/data/table2-golden.csv`,
 //! written with `GOLDEN_RECORD=1 cargo test --release --test fmi table2_golden`); a
-//! restructuring that changes no physics must reproduce them exactly.
+//! restructuring that changes no physics must reproduce them exactly. The recording is of the
+//! engine-scale geometry (the default before the paper-fit design), so the case runs with
+//! `model.geometry` = `engine-scale-geometry.json`.
 
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
@@ -16,6 +18,10 @@ const FILE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/table2-golde
 fn run() -> (BTreeMap<(String, String), u64>, usize) {
     let names: Vec<String> = output_names();
     let fmu = Fmu::table2("golden");
+    assert_eq!(
+        fmu.set_string("model.geometry", "engine-scale-geometry.json"),
+        Fmi2Status::Ok
+    );
     fmu.init(0.0, None);
     let mut out = BTreeMap::new();
     let mut contacts = 0;
