@@ -49,7 +49,10 @@ def parse_value(text):
     low = text.lower()
     if low in ("true", "false"):
         return low == "true"
-    return float(text)
+    try:
+        return float(text)
+    except ValueError:
+        return text  # a String parameter (e.g. rotor.model.geometry)
 
 
 def read_ssp(path, workdir):
@@ -117,6 +120,8 @@ class Component:
                 self.slave.setBoolean([v.valueReference], [bool(value)])
             elif v.type == "Integer":
                 self.slave.setInteger([v.valueReference], [int(value)])
+            elif v.type == "String":
+                self.slave.setString([v.valueReference], [str(value)])
             else:
                 self.slave.setReal([v.valueReference], [float(value)])
 

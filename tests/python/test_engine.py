@@ -107,9 +107,9 @@ def test_ssp_follows_the_standards_rules(package):
     assert float(de.get("startTime")) < float(de.get("stopTime"))
 
 
-# A short run-up through the rub window at 3000 rev/min: from 2975 rev/min steady, the throttle
-# ramps to the steady state of 3040 rev/min.
-THROTTLE = [f"spools.throttle.start={(2975 / 4000) ** 2}", f"spools.throttle.end={(3040 / 4000) ** 2}",
+# A short run-up through the rub window at the LP line's first forward resonance (2374 rev/min):
+# from 2330 rev/min steady, the throttle ramps to the steady state of 2420 rev/min.
+THROTTLE = [f"spools.throttle.start={(2330 / 4000) ** 2}", f"spools.throttle.end={(2420 / 4000) ** 2}",
             "spools.throttle.ramp_start=0.0", "spools.throttle.ramp_time=1.0"]
 STOP = 2.0
 
@@ -154,13 +154,14 @@ def test_rub_torque_slows_the_lp_spool_as_the_spool_equation_predicts(runs):
 
 
 def test_a_refused_step_ends_the_run_with_the_fmus_message(ssp):
-    """With a clearance of 8 um at 3000 rev/min the rub turns into full annular rub with
-    friction-driven backward whirl (dry whip): its friction torque, hundreds of N m, brakes the
+    """With the engine-scale geometry and a clearance of 8 um at 3000 rev/min the rub turns into
+    full annular rub with friction-driven backward whirl (dry whip): its friction torque, hundreds
+    of N m, brakes the
     LP spool hard, until the penetration leaves the range of the penalty law and the rotor
     refuses the step. The master rolls back, keeps the accepted steps and reports the FMU's own
     message, which says what to change."""
     settle = [f"spools.throttle.start={(3000 / 4000) ** 2}", f"spools.throttle.end={(3000 / 4000) ** 2}",
-              "rotor.rub.clearance=8e-6"]
+              "rotor.rub.clearance=8e-6", "rotor.model.geometry=engine-scale-geometry.json"]
     rows, stats = run_engine.simulate(ssp, 3.0, 1e-3, settle, quiet=True)
     msg = stats["refused"]
     assert msg is not None and "rotor: " in msg, stats
