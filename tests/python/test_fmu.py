@@ -16,7 +16,10 @@ from fmpy.validation import validate_fmu
 from conftest import BIN
 
 W3000 = 3000 * np.pi / 30  # rad/s
-TABLE2 = {"lp.speed": W3000, "hp.speed": -1.7 * W3000}
+# The Table 2 case as these tests pin it: with the engine-scale geometry, whose rub there is
+# partial (about 7 % contact, f1 and f2 dominant). The default geometry's is full annular rub.
+TABLE2 = {"lp.speed": W3000, "hp.speed": -1.7 * W3000,
+          "model.geometry": "engine-scale-geometry.json"}
 
 
 def test_validate(fmu):
