@@ -2,7 +2,7 @@
 """Evaluate a geometry file against the targets of issue 11 that do not need the unbalance's
 lateral-torsional coupling, print each with its number, and write a JSON summary.
 
-    .venv/bin/python scripts/geometry_targets.py data/paper-fit-geometry.json
+    .venv/bin/python scripts/geometry_targets.py data/default-geometry.json
 
 Targets (Table 2 parameters: c = 1e-4 m, x_m = 8e-5 m, y_m = 0, k_r = 8e6 N/m, mu = 0.3,
 U = 156e-6 kg m on each of the four discs; eta = -1.7 unless said):
