@@ -2,7 +2,9 @@
 //! 20 ms over 0.6 s (contact included), through the C API. The expected bits were recorded
 //! before the code was restructured into its current layers (`tests/data/table2-golden.csv`,
 //! written with `GOLDEN_RECORD=1 cargo test --release --test fmi table2_golden`); a
-//! restructuring that changes no physics must reproduce them exactly.
+//! restructuring that changes no physics must reproduce them exactly. The recording is of the
+//! engine-scale geometry (the default before the paper-fit design), so the case runs with
+//! `model.geometry` = `engine-scale-geometry.json`.
 
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
@@ -19,6 +21,10 @@ fn run() -> (BTreeMap<(String, String), u64>, usize) {
         .filter(|n| !added_since(n))
         .collect();
     let fmu = Fmu::table2("golden");
+    assert_eq!(
+        fmu.set_string("model.geometry", "engine-scale-geometry.json"),
+        Fmi2Status::Ok
+    );
     assert_eq!(
         fmu.set_bool("model.unbalance_coupling", false),
         Fmi2Status::Ok
