@@ -1,8 +1,13 @@
 #!/usr/bin/env python3
-"""Evaluate a geometry file against the targets of issue 11 that do not need the unbalance's
-lateral-torsional coupling, print each with its number, and write a JSON summary.
+"""Evaluate a geometry against the paper's targets (issue 11), print each with its number, and
+write a JSON summary.
 
-    .venv/bin/python scripts/geometry_targets.py data/paper-fit-geometry.json
+    .venv/bin/python scripts/geometry_targets.py                 # the FMU's default geometry
+    .venv/bin/python scripts/geometry_targets.py engine-scale-geometry.json   # or any file
+
+The geometry is a file's path or the name of a geometry in data/; omitted, the FMU's default
+(no `model.geometry` start value, `dual-rotor` without --geometry). evaluate() returns the
+summary without printing; scripts/paper/numbers.py and tests/python/test_paper.py use it.
 
 Targets (Table 2 parameters: c = 1e-4 m, x_m = 8e-5 m, y_m = 0, k_r = 8e6 N/m, mu = 0.3,
 U = 156e-6 kg m on each of the four discs; eta = -1.7 unless said):
@@ -35,10 +40,10 @@ A case is a runaway if the FMU refused a step (fmi2Discard) or if, in near-full 
 (> 50 %), the peak relative whirl of the last quarter of the run exceeds that of the quarter
 before by more than 10 %, or if it exceeds 10 clearances.
 
-The unbalance-torsion coupling (unbalance force with the disc's total angle, torque
-T_z = U (x'' sin psi - y'' cos psi) on the torsion DOFs) is not in today's FMU: without rub both
-twists are identically zero, HP torsion is zero in every case, and the rub and twist numbers are
-provisional until it is.
+The HP compressor disc's twist (disc[3].rz) is driven only through the unbalance's
+lateral-torsional coupling (torque T_z = U (x'' sin psi - y'' cos psi) on the torsion DOFs): its
+peak |theta - mean| and its strongest spectral lines at 2300 rev/min are reported; without the
+coupling it is identically zero.
 
 Cases run in parallel worker processes (--workers, default 2). Needs target/fmu/DualRotorCasing.fmu
 (scripts/build-fmu) and target/release/dual-rotor (cargo build --release --bin dual-rotor).
@@ -60,12 +65,7 @@ import common  # noqa: E402
 TABLE1 = (24.277, 35.002, 35.002, 74.714, 94.122, 94.122)
 TABLE1_TYPES = ("torsional", "lateral", "lateral", "torsional", "lateral", "lateral")
 TABLE1_TOL = 0.3  # %
-TABLE2 = {  # the paper's Table 2, set explicitly so the geometry file's rub section does not matter
-    "rub.enabled": True, "rub.clearance": 1e-4, "rub.casing_offset_x": 8e-5,
-    "rub.casing_offset_y": 0.0, "rub.stiffness": 8e6, "rub.friction": 0.3,
-    "disc[1].unbalance": 156e-6, "disc[2].unbalance": 156e-6, "disc[3].unbalance": 156e-6,
-    "disc[4].unbalance": 156e-6,
-}
+TABLE2 = common.TABLE2  # set explicitly so the geometry file's rub section does not matter
 CLEARANCE = TABLE2["rub.clearance"]
 ETA = -1.7
 RATIOS = (-1.9, -1.8, -1.7, -1.6, -1.5, 1.5, 1.6, 1.7, 1.8, 1.9)
@@ -91,8 +91,8 @@ def cli(bin_path, *args, timeout=120):
     return rows
 
 
-def table1(geom, bin_path):
-    rows = cli(bin_path, "modal", "--geometry", geom, "--modes", 8)
+def table1(gargs, bin_path):
+    rows = cli(bin_path, "modal", *gargs, "--modes", 8)
     out = []
     for r, ref, typ in zip(rows, TABLE1, TABLE1_TYPES):
         err = 100.0 * (r["frequency_hz"] - ref) / ref
@@ -107,8 +107,8 @@ def table1(geom, bin_path):
             "seventh_hz": rows[6]["frequency_hz"] if len(rows) > 6 else None, "met": met}
 
 
-def resonances(geom, bin_path, eta=ETA, rpm_to=6000, step=20):
-    rows = cli(bin_path, "campbell", "--geometry", geom, "--eta", eta, "--rpm-from", 0,
+def resonances(gargs, bin_path, eta=ETA, rpm_to=6000, step=20):
+    rows = cli(bin_path, "campbell", *gargs, "--eta", eta, "--rpm-from", 0,
                "--rpm-to", rpm_to, "--rpm-step", step, "--modes", 14)
     xs = common.crossings(rows, eta)
     for x in xs:  # the dominant structure of the crossed mode, at the nearest diagram speed
@@ -130,13 +130,13 @@ def resonances(geom, bin_path, eta=ETA, rpm_to=6000, step=20):
             "second_mode_met": bool(second_in)}
 
 
-def campbell_3000(geom, bin_path, rpm=3000.0):
+def campbell_3000(gargs, bin_path, rpm=3000.0):
     """Lateral natural frequencies at 3000 rev/min for each ratio of Fig. 8, and where the two spool
     lines sit against the modes of the whirl they excite (f1: forward; f2: forward for eta > 0,
     backward for eta < 0; whirl relative to the LP spin)."""
     out = []
     for eta in RATIOS:
-        rows = [r for r in cli(bin_path, "modal", "--geometry", geom, "--lp-rpm", rpm, "--eta", eta,
+        rows = [r for r in cli(bin_path, "modal", *gargs, "--lp-rpm", rpm, "--eta", eta,
                                "--modes", 14) if r["type"] == "lateral"]
         fwd = sorted(r["frequency_hz"] for r in rows if r["whirl"] == "forward")
         bwd = sorted(r["frequency_hz"] for r in rows if r["whirl"] == "backward")
@@ -208,7 +208,7 @@ def print_plausibility(pl, rd):
 
 def fmu_case(arg):
     """One FMU run; returns scalar statistics over the last `keep` seconds (or the failure)."""
-    sv = {"model.geometry": arg["geometry"], "solver.start_steady": True, **TABLE2}
+    sv = {**arg["geometry_sv"], "solver.start_steady": True, **TABLE2, **arg.get("extra", {})}
     if arg.get("casing_model", 1) != 1:
         sv["casing.model"] = arg["casing_model"]
     base = {k: arg[k] for k in ("rpm", "eta", "casing_model")}
@@ -243,6 +243,7 @@ def fmu_case(arg):
     twist3_f = float(f3[band][np.argmax(A3[band])]) if np.any(A3[band] > 0) else None
     fu, Au = common.spectrum(ux)
     lines = common.freq_lines(arg["rpm"], arg["eta"])
+    theta3 = s["disc[3].rz"]
     full = np.hypot(np.asarray(r["disc[1].ux"]) - np.asarray(r["casing.node[2].ux"]),
                     np.asarray(r["disc[1].uy"]) - np.asarray(r["casing.node[2].uy"]))
     runaway = (contact > 0.5 and growth > 1.1) or r_rel.max() > 10 * CLEARANCE
@@ -254,7 +255,10 @@ def fmu_case(arg):
             "growth": growth, "runaway": bool(runaway),
             "twist_mean": float(theta.mean()), "rim_twist_peak": float(np.abs(rim).max()),
             "twist_freq_hz": twist_f, "disc3_twist_peak": float(np.abs(s["disc[3].rz"]).max()),
-            "disc3_twist_freq_hz": twist3_f,
+            "disc3_twist_freq_hz": twist3_f, "disc3_twist_mean": float(theta3.mean()),
+            "disc3_twist_vib_peak": float(np.abs(theta3 - theta3.mean()).max()),
+            "disc3_twist_lines": common.spectral_lines(theta3, lines),
+            "disc1_twist_lines": common.spectral_lines(theta, lines),
             "ux_f1": common.line_amplitude(fu, Au, lines["f1"]),
             "ux_f2": common.line_amplitude(fu, Au, lines["f2"])}
 
@@ -288,42 +292,142 @@ def verdict(ok):
     return "met" if ok else "MISSED"
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__.strip().splitlines()[0])
-    ap.add_argument("geometry", nargs="?", default=os.path.join(common.ROOT, "data",
-                                                               "paper-fit-geometry.json"))
-    ap.add_argument("--json", default=None,
-                    help="summary file (default out/geometry-targets/<geometry stem>.json)")
-    ap.add_argument("--fmu", default=common.FMU)
-    ap.add_argument("--bin", default=common.BIN)
-    ap.add_argument("--workers", type=int, default=2)
-    ap.add_argument("--stop", type=float, default=2.0, help="simulated time per case, s")
-    ap.add_argument("--keep", type=float, default=0.5, help="kept (judged) window, s")
-    ap.add_argument("--sweep-step", type=float, default=100.0)
-    ap.add_argument("--no-fmu", action="store_true", help="modal and Campbell targets only")
-    ap.add_argument("--no-sweep", action="store_true", help="skip the 800-5800 rev/min sweep")
-    a = ap.parse_args()
+def evaluate(geometry=None, fmu=common.FMU, bin_path=common.BIN, workers=2, stop=2.0, keep=0.5,
+             sweep_step=100.0, sweep=True, run_fmu=True, extra=None, label="FMU cases "):
+    """Every target for one geometry (a common.Geometry, a file or data/ name, or None for the
+    FMU's default); returns the summary dict (the JSON main() writes). `extra`: more start
+    values for every FMU run (e.g. {"model.unbalance_coupling": False})."""
     t_start = time.time()
-    geom = os.path.abspath(a.geometry)
-    with open(geom) as fh:
-        gdata = json.load(fh)
-    rd = float(gdata.get("rub", {}).get("disc_radius_m", common.R_DISC))
-    stem = os.path.splitext(os.path.basename(geom))[0]
-    jpath = a.json or os.path.join(common.ROOT, "out", "geometry-targets", f"{stem}.json")
-    summary = {"geometry": os.path.relpath(geom, common.ROOT) if geom.startswith(common.ROOT) else geom,
-               "title": gdata.get("title"), "stop_s": a.stop, "keep_s": a.keep,
-               "table2": TABLE2, "provisional": "rub and torsion results without the "
-               "unbalance's lateral-torsional coupling (not yet in the FMU)"}
-    print(f"# geometry targets: {summary['geometry']}")
-    print(f"{gdata.get('title', '')}\n")
+    g = geometry if isinstance(geometry, common.Geometry) else common.Geometry(geometry)
+    gdata, rd = g.data, g.disc_radius
+    geom_name = (os.path.relpath(g.path, common.ROOT) if g.path.startswith(common.ROOT)
+                 else g.path)
+    summary = {"geometry": geom_name, "fmu_default": g.fmu_value is None,
+               "title": gdata.get("title"), "stop_s": stop, "keep_s": keep, "table2": TABLE2,
+               "extra": extra or {}, "disc_radius": rd, "sweep_step": sweep_step}
+    summary["plausibility"] = plausibility(gdata)
+    summary["table1"] = table1(g.cli, bin_path)
+    summary["resonances"] = resonances(g.cli, bin_path)
+    summary["campbell_3000"] = campbell_3000(g.cli, bin_path)
+    if not run_fmu:
+        return finish(summary, t_start)
 
-    pl = plausibility(gdata)
-    summary["plausibility"] = pl
-    print_plausibility(pl, rd)
+    # FMU cases: the sweep at eta = -1.7 (contains 2300 and 3000), the other ratios at 3000,
+    # the point-mass casing at 2300
+    base = {"geometry_sv": g.start_values(), "fmu": os.path.abspath(fmu), "stop": stop,
+            "keep": keep, "disc_radius": rd, "extra": extra or {}}
+    cases = []
+    sweep_rpms = ([float(n) for n in np.arange(800.0, 5800.0 + 1e-9, sweep_step)] if sweep
+                  else [])
+    for n in sorted(set(sweep_rpms) | {2300.0, 3000.0}):
+        cases.append({**base, "rpm": n, "eta": ETA, "casing_model": 1})
+    for eta in RATIOS:
+        if eta != ETA:
+            cases.append({**base, "rpm": 3000.0, "eta": eta, "casing_model": 1})
+    cases.append({**base, "rpm": 2300.0, "eta": ETA, "casing_model": 2})
+    res = common.pmap(fmu_case, cases, workers=workers, label=label)
+    for c, r in zip(cases, res):
+        r.setdefault("rpm", c["rpm"])
+        r.setdefault("eta", c["eta"])
+        r.setdefault("casing_model", c["casing_model"])
 
-    # Table 1
-    t1 = table1(geom, a.bin)
-    summary["table1"] = t1
+    def find(rpm, eta, cm=1):
+        return next(r for r in res if r["rpm"] == rpm and r["eta"] == eta and r["casing_model"] == cm)
+
+    c2300, c3000, cpm = find(2300.0, ETA), find(3000.0, ETA), find(2300.0, ETA, 2)
+    summary["cases"] = res
+    summary["c2300"], summary["c3000"], summary["c2300_point_mass"] = c2300, c3000, cpm
+    summary["fmu_wall_s"] = sum(r.get("wall_s", 0.0) for r in res)
+    summary["rub_2300"] = {"met": rubs(c2300)}
+    summary["rub_3000"] = {"met": rubs(c3000)}
+
+    if sweep_rpms:
+        sw = [find(n, ETA) for n in sweep_rpms]
+        refused = [c["rpm"] for c in sw if c.get("failed") or "error" in c]
+        runaway = [c["rpm"] for c in sw if not (c.get("failed") or "error" in c) and c["runaway"]]
+        ok = [c for c in sw if not (c.get("failed") or "error" in c)]
+        mx = max(ok, key=lambda c: c["rel_whirl_max_run"]) if ok else None
+        summary["sweep"] = {"rpm": sweep_rpms, "rubbing": sum(1 for c in sw if rubs(c)),
+                            "rubbing_rpm": [c["rpm"] for c in sw if rubs(c)],
+                            "refused": refused, "runaway": runaway,
+                            "max_rel_whirl": mx["rel_whirl_max_run"] if mx else None,
+                            "max_rel_whirl_rpm": mx["rpm"] if mx else None,
+                            "met": not refused and not runaway}
+
+    rat = {eta: find(3000.0, eta) for eta in RATIOS}
+    summary["ratio_cases"] = {f"{eta:+.1f}": c for eta, c in rat.items()}
+    nr = sum(1 for c in rat.values() if rubs(c))
+    summary["ratios"] = {"rubbing": nr, "met": nr >= 8,
+                         "rubbing_etas": [e for e, c in rat.items() if rubs(c)]}
+
+    c3 = []
+    for m in (1.5, 1.6, 1.7, 1.8, 1.9):
+        cn, co = rat[-m], rat[m]
+        if any(c.get("failed") or "error" in c for c in (cn, co)):
+            c3.append({"abs_eta": m, "holds": None})
+            continue
+        c3.append({"abs_eta": m, "counter_whirl": cn["whirl_peak"], "co_whirl": co["whirl_peak"],
+                   "ratio": cn["whirl_peak"] / co["whirl_peak"],
+                   "holds": cn["whirl_peak"] < co["whirl_peak"],
+                   "counter_contact": cn["contact"], "co_contact": co["contact"],
+                   "counter_fn_rms": cn["fn_rms"], "co_fn_rms": co["fn_rms"]})
+    summary["conclusion3"] = {"per_eta": c3, "holds": sum(1 for x in c3 if x["holds"]),
+                              "holds_at": [x["abs_eta"] for x in c3 if x["holds"]],
+                              "fails_at": [x["abs_eta"] for x in c3 if x["holds"] is False]}
+
+    if bounded(c2300):
+        ratio = c2300["rim_twist_peak"] / max(c2300["whirl_peak"], 1e-30)
+        summary["twist_2300"] = {"rim_twist_peak": c2300["rim_twist_peak"],
+                                 "whirl_peak": c2300["whirl_peak"], "ratio": ratio, "met": ratio > 1,
+                                 "twist_freq_hz": c2300["twist_freq_hz"],
+                                 "disc1_lines": c2300["disc1_twist_lines"],
+                                 "disc3_twist_peak": c2300["disc3_twist_peak"],
+                                 "disc3_twist_vib_peak": c2300["disc3_twist_vib_peak"],
+                                 "disc3_twist_mean": c2300["disc3_twist_mean"],
+                                 "disc3_lines": c2300["disc3_twist_lines"]}
+        summary["hp_twist_2300"] = {"met": c2300["disc3_twist_vib_peak"] > 0,
+                                    "peak": c2300["disc3_twist_vib_peak"],
+                                    "lines": c2300["disc3_twist_lines"]}
+    else:
+        summary["twist_2300"] = {"met": False}
+        summary["hp_twist_2300"] = {"met": False}
+    if bounded(c2300) and bounded(cpm):
+        summary["point_mass_2300"] = {"point_mass_whirl": cpm["whirl_peak"],
+                                      "beam_whirl": c2300["whirl_peak"],
+                                      "smaller": cpm["whirl_peak"] < c2300["whirl_peak"],
+                                      "point_mass_contact": cpm["contact"],
+                                      "beam_contact": c2300["contact"],
+                                      "point_mass_casing": cpm["casing_peak"],
+                                      "beam_casing": c2300["casing_peak"]}
+    return finish(summary, t_start)
+
+
+def finish(summary, t_start):
+    targets = {
+        "table1": summary["table1"]["met"],
+        "point_B": summary["resonances"]["point_B_met"],
+        "point_A": summary["resonances"]["point_A_met"],
+        "second_pair_4000_5800": summary["resonances"]["second_mode_met"],
+    }
+    for k, key in (("rub_2300", "rub_2300"), ("rub_3000", "rub_3000"), ("sweep_bounded", "sweep"),
+                   ("ratios_8_of_10", "ratios"), ("twist_exceeds_whirl_2300", "twist_2300"),
+                   ("hp_twist_nonzero_2300", "hp_twist_2300")):
+        if key in summary:
+            targets[k] = summary[key]["met"]
+    summary["targets"] = targets
+    summary["run_time_s"] = time.time() - t_start
+    return summary
+
+
+def report(summary):
+    """Print the summary as the markdown tables of docs/paper-fit-geometry-results.md."""
+    rd = summary["disc_radius"]
+    print(f"# geometry targets: {summary['geometry']}"
+          + (" (the FMU's default)" if summary["fmu_default"] else ""))
+    print(f"{summary.get('title') or ''}\n")
+    print_plausibility(summary["plausibility"], rd)
+
+    t1 = summary["table1"]
     print("## Table 1 (undamped, 0 rev/min)\n")
     print("| mode | paper (Hz) | ours (Hz) | error (%) | type | structure |")
     print("|---:|---:|---:|---:|---|---|")
@@ -335,9 +439,7 @@ def main():
           f"{'match' if t1['types_match'] else 'DIFFER'}, 7th mode {fmt(t1['seventh_hz'], '.2f')} Hz: "
           f"{verdict(t1['met'])}\n")
 
-    # Fig. 4 resonances
-    rz = resonances(geom, a.bin)
-    summary["resonances"] = rz
+    rz = summary["resonances"]
     print(f"## Fig. 4 resonances (Campbell, eta = {ETA}, {rz['step_rpm']} rev/min steps)\n")
     print("| line | whirl | k | speed (rev/min) | frequency (Hz) | mode's structure |")
     print("|---|---|---:|---:|---:|---|")
@@ -351,56 +453,28 @@ def main():
     print(f"2nd lateral mode crossings {', '.join(f'{v:.0f}' for v in rz['second_mode_rpm']) or 'none'}"
           f" rev/min, target one in 4000-5800: {verdict(rz['second_mode_met'])}\n")
 
-    c3k = campbell_3000(geom, a.bin)
-    summary["campbell_3000"] = c3k
+    if "cases" in summary:
+        print_fmu(summary, rd)
+    print_campbell_3000(summary["campbell_3000"])
+    print("## Summary\n")
+    for k, v in summary["targets"].items():
+        print(f"- {k}: {verdict(v)}")
+    print(f"\nrun time {summary['run_time_s']:.0f} s")
 
-    if a.no_fmu:
-        write(jpath, summary, t_start)
-        return 0
 
-    # FMU cases: the sweep at eta = -1.7 (contains 2300 and 3000), the other ratios at 3000,
-    # the point-mass casing at 2300
-    base = {"geometry": geom, "fmu": os.path.abspath(a.fmu), "stop": a.stop, "keep": a.keep,
-            "disc_radius": rd}
-    cases = []
-    sweep_rpms = ([] if a.no_sweep else
-                  [float(n) for n in np.arange(800.0, 5800.0 + 1e-9, a.sweep_step)])
-    for n in sorted(set(sweep_rpms) | {2300.0, 3000.0}):
-        cases.append({**base, "rpm": n, "eta": ETA, "casing_model": 1})
-    for eta in RATIOS:
-        if eta != ETA:
-            cases.append({**base, "rpm": 3000.0, "eta": eta, "casing_model": 1})
-    cases.append({**base, "rpm": 2300.0, "eta": ETA, "casing_model": 2})
-    res = common.pmap(fmu_case, cases, workers=a.workers, label="FMU cases ")
-    for c, r in zip(cases, res):
-        r.setdefault("rpm", c["rpm"])
-        r.setdefault("eta", c["eta"])
-        r.setdefault("casing_model", c["casing_model"])
-
-    def find(rpm, eta, cm=1):
-        return next(r for r in res if r["rpm"] == rpm and r["eta"] == eta and r["casing_model"] == cm)
-
-    c2300, c3000, cpm = find(2300.0, ETA), find(3000.0, ETA), find(2300.0, ETA, 2)
-    summary["cases"] = res
-    summary["fmu_wall_s"] = sum(r.get("wall_s", 0.0) for r in res)
-
-    print(f"## Rub at 2300 and 3000 rev/min (eta = {ETA}, Table 2 parameters, last {a.keep} s of "
-          f"{a.stop} s)\n")
+def print_fmu(summary, rd):
+    c2300, c3000, cpm = summary["c2300"], summary["c3000"], summary["c2300_point_mass"]
+    print(f"## Rub at 2300 and 3000 rev/min (eta = {ETA}, Table 2 parameters, last "
+          f"{summary['keep_s']} s of {summary['stop_s']} s)\n")
     for name, c in (("2300 rev/min (Fig. 5)", c2300), ("3000 rev/min (Table 2)", c3000)):
         print(f"- {name}: {case_row(c)}: rub {verdict(rubs(c))}")
-    summary["rub_2300"] = {"met": rubs(c2300)}
-    summary["rub_3000"] = {"met": rubs(c3000)}
     print()
-
-    if sweep_rpms:
-        sw = [find(n, ETA) for n in sweep_rpms]
-        refused = [c["rpm"] for c in sw if c.get("failed") or "error" in c]
-        runaway = [c["rpm"] for c in sw if not (c.get("failed") or "error" in c) and c["runaway"]]
-        ok = [c for c in sw if not (c.get("failed") or "error" in c)]
-        mx = max(ok, key=lambda c: c["rel_whirl_max_run"]) if ok else None
-        nrub = sum(1 for c in sw if rubs(c))
-        print(f"## Fig. 4 sweep, {sweep_rpms[0]:.0f}-{sweep_rpms[-1]:.0f} rev/min in "
-              f"{a.sweep_step:.0f} rev/min steps (eta = {ETA})\n")
+    if "sweep" in summary:
+        sws = summary["sweep"]
+        sw = [next(r for r in summary["cases"] if r["rpm"] == n and r["eta"] == ETA
+                   and r["casing_model"] == 1) for n in sws["rpm"]]
+        print(f"## Fig. 4 sweep, {sws['rpm'][0]:.0f}-{sws['rpm'][-1]:.0f} rev/min in "
+              f"{summary['sweep_step']:.0f} rev/min steps (eta = {ETA})\n")
         print("| rev/min | contact (%) | RMS F_N (N) | whirl (um) | rel. casing (um) | max over run (um) | "
               "backward (%) | f1 (um) | f2 (um) | status |")
         print("|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|")
@@ -413,52 +487,68 @@ def main():
                   f"{c['rel_whirl_max_run'] * UM:.1f} | {100 * c['backward_fraction']:.0f} | "
                   f"{c['ux_f1'] * UM:.1f} | {c['ux_f2'] * UM:.1f} | "
                   f"{'runaway' if c['runaway'] else 'bounded'} |")
-        met = not refused and not runaway
-        print(f"\nrubs at {nrub} of {len(sw)} speeds; refused steps (fmi2Discard): "
-              f"{refused or 'none'}; runaway: {runaway or 'none'}; max relative whirl over any run "
-              f"{mx['rel_whirl_max_run'] * UM:.1f} um at {mx['rpm']:.0f} rev/min: bounded everywhere "
-              f"{verdict(met)}\n")
-        summary["sweep"] = {"rpm": sweep_rpms, "rubbing": nrub, "refused": refused,
-                            "runaway": runaway, "max_rel_whirl": mx["rel_whirl_max_run"] if mx else None,
-                            "max_rel_whirl_rpm": mx["rpm"] if mx else None, "met": met}
+        mx = sws["max_rel_whirl"]
+        print(f"\nrubs at {sws['rubbing']} of {len(sw)} speeds; refused steps (fmi2Discard): "
+              f"{sws['refused'] or 'none'}; runaway: {sws['runaway'] or 'none'}; max relative whirl "
+              f"over any run {fmt(mx and mx * UM)} um at {fmt(sws['max_rel_whirl_rpm'], '.0f')} "
+              f"rev/min: bounded everywhere {verdict(sws['met'])}\n")
 
     print("## Fig. 8 speed ratios at 3000 rev/min\n")
     print("| eta | contact (%) | RMS F_N (N) | whirl peak (um) | whirl RMS (um) | status |")
     print("|---:|---:|---:|---:|---:|---|")
-    rat = {eta: find(3000.0, eta) for eta in RATIOS}
-    for eta, c in rat.items():
+    for eta in RATIOS:
+        c = summary["ratio_cases"][f"{eta:+.1f}"]
         if c.get("failed") or "error" in c:
             print(f"| {eta:+.1f} | | | | | {case_row(c)[:80]} |")
             continue
         print(f"| {eta:+.1f} | {100 * c['contact']:.1f} | {c['fn_rms']:.2f} | {c['whirl_peak'] * UM:.1f} | "
               f"{c['whirl_rms'] * UM:.1f} | {'runaway' if c['runaway'] else 'bounded'} |")
-    nr = sum(1 for c in rat.values() if rubs(c))
+    nr = summary["ratios"]["rubbing"]
     print(f"\nrubs at {nr} of 10 ratios (target >= 8): {verdict(nr >= 8)}\n")
-    summary["ratios"] = {"rubbing": nr, "met": nr >= 8,
-                         "rubbing_etas": [e for e, c in rat.items() if rubs(c)]}
 
     print("## Conclusion 3: counter- against co-rotation at 3000 rev/min\n")
     print("| abs(eta) | counter whirl (um) | co whirl (um) | counter/co | counter contact (%) | "
           "co contact (%) | counter RMS F_N (N) | co RMS F_N (N) | counter below co |")
     print("|---:|---:|---:|---:|---:|---:|---:|---:|---|")
-    c3 = []
-    for m in (1.5, 1.6, 1.7, 1.8, 1.9):
-        cn, co = rat[-m], rat[m]
-        if any(c.get("failed") or "error" in c for c in (cn, co)):
-            print(f"| {m} | failed | | | | | | | |")
-            c3.append({"abs_eta": m, "holds": None})
+    for x in summary["conclusion3"]["per_eta"]:
+        if x["holds"] is None:
+            print(f"| {x['abs_eta']} | failed | | | | | | | |")
             continue
-        holds = cn["whirl_peak"] < co["whirl_peak"]
-        c3.append({"abs_eta": m, "counter_whirl": cn["whirl_peak"], "co_whirl": co["whirl_peak"],
-                   "ratio": cn["whirl_peak"] / co["whirl_peak"], "holds": holds})
-        print(f"| {m} | {cn['whirl_peak'] * UM:.1f} | {co['whirl_peak'] * UM:.1f} | "
-              f"{cn['whirl_peak'] / co['whirl_peak']:.2f} | {100 * cn['contact']:.1f} | "
-              f"{100 * co['contact']:.1f} | {cn['fn_rms']:.2f} | {co['fn_rms']:.2f} | "
-              f"{'yes' if holds else 'no'} |")
-    nh = sum(1 for x in c3 if x["holds"])
-    print(f"\ncounter-rotation below co-rotation at {nh} of 5 |eta|\n")
-    summary["conclusion3"] = {"per_eta": c3, "holds": nh}
+        print(f"| {x['abs_eta']} | {x['counter_whirl'] * UM:.1f} | {x['co_whirl'] * UM:.1f} | "
+              f"{x['ratio']:.2f} | {100 * x['counter_contact']:.1f} | {100 * x['co_contact']:.1f} | "
+              f"{x['counter_fn_rms']:.2f} | {x['co_fn_rms']:.2f} | {'yes' if x['holds'] else 'no'} |")
+    print(f"\ncounter-rotation below co-rotation at {summary['conclusion3']['holds']} of 5 |eta|\n")
 
+    print("## Fig. 6 / conclusion 2: rim twist against whirl at 2300 rev/min\n")
+    tw = summary["twist_2300"]
+    if "ratio" in tw:
+        print(f"rim twist R_d (theta - mean) peak {tw['rim_twist_peak'] * UM:.1f} um (R_d = {rd} m, "
+              f"mean twist {c2300['twist_mean']:.3e} rad; lines {common.lines_text(tw['disc1_lines'])}) "
+              f"against whirl radius {tw['whirl_peak'] * UM:.1f} um: ratio {tw['ratio']:.2f}: twist "
+              f"exceeds whirl {verdict(tw['met'])}")
+        print(f"HP compressor disc (disc 3) twist: peak |theta - mean| {tw['disc3_twist_vib_peak']:.3e} rad "
+              f"(mean {tw['disc3_twist_mean']:.3e} rad); lines {common.lines_text(tw['disc3_lines'])}: "
+              f"nonzero {verdict(tw['disc3_twist_vib_peak'] > 0)}\n")
+    else:
+        print(f"2300 rev/min case failed: {case_row(c2300)}\n")
+
+    print("## Fig. 7: point-mass casing against beam casing at 2300 rev/min\n")
+    print("| casing | contact (%) | RMS F_N (N) | disc 1 whirl peak (um) | casing peak (um) | "
+          "f1 (um) | f2 (um) |")
+    print("|---|---:|---:|---:|---:|---:|---:|")
+    for name, c in (("beam", c2300), ("point mass", cpm)):
+        if c.get("failed") or "error" in c:
+            print(f"| {name} | {case_row(c)[:80]} | | | | | |")
+            continue
+        print(f"| {name} | {100 * c['contact']:.1f} | {c['fn_rms']:.2f} | {c['whirl_peak'] * UM:.1f} | "
+              f"{c['casing_peak'] * UM:.2f} | {c['ux_f1'] * UM:.1f} | {c['ux_f2'] * UM:.1f} |")
+    if "point_mass_2300" in summary:
+        pm = summary["point_mass_2300"]
+        print(f"\npoint-mass amplitude {'smaller' if pm['smaller'] else 'NOT smaller'} than with the "
+              f"beam casing ({pm['point_mass_whirl'] * UM:.1f} against {pm['beam_whirl'] * UM:.1f} um)\n")
+
+
+def print_campbell_3000(c3k):
     print("Campbell at 3000 rev/min: lateral natural frequencies (Hz) and the spool lines "
           "(f1 = 50 Hz excites forward modes; f2 = |eta| x 50 Hz excites backward modes in "
           "counter-rotation, forward in co-rotation)\n")
@@ -473,65 +563,33 @@ def main():
               f"{'yes' if sb is not None and 75 <= sb <= 95 else 'no'} |")
     print()
 
-    print("## Fig. 6 / conclusion 2: rim twist against whirl at 2300 rev/min (provisional)\n")
-    if bounded(c2300):
-        ratio = c2300["rim_twist_peak"] / max(c2300["whirl_peak"], 1e-30)
-        print(f"rim twist R_d (theta - mean) peak {c2300['rim_twist_peak'] * UM:.1f} um (R_d = {rd} m, "
-              f"mean twist {c2300['twist_mean']:.3e} rad, dominant twist frequency "
-              f"{fmt(c2300['twist_freq_hz'], '.1f')} Hz) against whirl radius "
-              f"{c2300['whirl_peak'] * UM:.1f} um: ratio {ratio:.2f}: twist exceeds whirl "
-              f"{verdict(ratio > 1)}")
-        print(f"HP compressor disc (disc 3) twist peak {c2300['disc3_twist_peak']:.3e} rad "
-              f"(zero without the coupling: not assessable today)\n")
-        summary["twist_2300"] = {"rim_twist_peak": c2300["rim_twist_peak"],
-                                 "whirl_peak": c2300["whirl_peak"], "ratio": ratio, "met": ratio > 1,
-                                 "twist_freq_hz": c2300["twist_freq_hz"],
-                                 "disc3_twist_peak": c2300["disc3_twist_peak"]}
-    else:
-        print(f"2300 rev/min case failed: {case_row(c2300)}\n")
-        summary["twist_2300"] = {"met": False}
 
-    print("## Fig. 7: point-mass casing against beam casing at 2300 rev/min\n")
-    print("| casing | contact (%) | RMS F_N (N) | disc 1 whirl peak (um) | casing peak (um) | "
-          "f1 (um) | f2 (um) |")
-    print("|---|---:|---:|---:|---:|---:|---:|")
-    for name, c in (("beam", c2300), ("point mass", cpm)):
-        if c.get("failed") or "error" in c:
-            print(f"| {name} | {case_row(c)[:80]} | | | | | |")
-            continue
-        print(f"| {name} | {100 * c['contact']:.1f} | {c['fn_rms']:.2f} | {c['whirl_peak'] * UM:.1f} | "
-              f"{c['casing_peak'] * UM:.2f} | {c['ux_f1'] * UM:.1f} | {c['ux_f2'] * UM:.1f} |")
-    if bounded(c2300) and bounded(cpm):
-        smaller = cpm["whirl_peak"] < c2300["whirl_peak"]
-        print(f"\npoint-mass amplitude {'smaller' if smaller else 'NOT smaller'} than with the beam casing "
-              f"({cpm['whirl_peak'] * UM:.1f} against {c2300['whirl_peak'] * UM:.1f} um)\n")
-        summary["point_mass_2300"] = {"point_mass_whirl": cpm["whirl_peak"],
-                                      "beam_whirl": c2300["whirl_peak"], "smaller": smaller}
-
-    write(jpath, summary, t_start)
-    return 0
-
-
-def write(jpath, summary, t_start):
-    targets = {
-        "table1": summary["table1"]["met"],
-        "point_B": summary["resonances"]["point_B_met"],
-        "point_A": summary["resonances"]["point_A_met"],
-        "second_pair_4000_5800": summary["resonances"]["second_mode_met"],
-    }
-    for k, key in (("rub_2300", "rub_2300"), ("rub_3000", "rub_3000"), ("sweep_bounded", "sweep"),
-                   ("ratios_8_of_10", "ratios"), ("twist_exceeds_whirl_2300", "twist_2300")):
-        if key in summary:
-            targets[k] = summary[key]["met"]
-    summary["targets"] = targets
-    summary["run_time_s"] = time.time() - t_start
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.strip().splitlines()[0])
+    ap.add_argument("geometry", nargs="?", default=None,
+                    help="geometry file or data/ name (default: the FMU's default geometry)")
+    ap.add_argument("--json", default=None,
+                    help="summary file (default out/geometry-targets/<geometry stem>.json)")
+    ap.add_argument("--fmu", default=common.FMU)
+    ap.add_argument("--bin", default=common.BIN)
+    ap.add_argument("--workers", type=int, default=2)
+    ap.add_argument("--stop", type=float, default=2.0, help="simulated time per case, s")
+    ap.add_argument("--keep", type=float, default=0.5, help="kept (judged) window, s")
+    ap.add_argument("--sweep-step", type=float, default=100.0)
+    ap.add_argument("--no-fmu", action="store_true", help="modal and Campbell targets only")
+    ap.add_argument("--no-sweep", action="store_true", help="skip the 800-5800 rev/min sweep")
+    a = ap.parse_args()
+    g = common.Geometry(a.geometry)
+    summary = evaluate(g, fmu=a.fmu, bin_path=a.bin, workers=a.workers, stop=a.stop, keep=a.keep,
+                       sweep_step=a.sweep_step, sweep=not a.no_sweep, run_fmu=not a.no_fmu)
+    report(summary)
+    stem = os.path.splitext(os.path.basename(g.path))[0]
+    jpath = a.json or os.path.join(common.ROOT, "out", "geometry-targets", f"{stem}.json")
     os.makedirs(os.path.dirname(os.path.abspath(jpath)), exist_ok=True)
     with open(jpath, "w") as fh:
         json.dump(summary, fh, indent=1, default=float)
-    print("## Summary\n")
-    for k, v in targets.items():
-        print(f"- {k}: {verdict(v)}")
-    print(f"\nrun time {summary['run_time_s']:.0f} s; wrote {jpath}")
+    print(f"wrote {jpath}")
+    return 0
 
 
 if __name__ == "__main__":

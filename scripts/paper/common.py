@@ -9,6 +9,14 @@
 - pmap(): parallel map over cases with concurrent.futures.ProcessPoolExecutor and a text
   progress bar on stderr; an exception in a case is returned as {"error": message}, it does not
   stop the other cases.
+- geometry(): which geometry a script runs. Every figure script takes --geometry: omitted, the
+  FMU's default geometry (its `model.geometry` start value, data/default-geometry.json); else a
+  geometry file's path, or the name of a geometry the FMU ships as a resource
+  (e.g. engine-scale-geometry.json, found in data/ for the `dual-rotor` tool). The FMU gets the
+  file's absolute path as `model.geometry`, the tool `--geometry`; the rim radius R_d and the
+  other geometry facts the scripts need are read from the same file.
+- TABLE2: the paper's Table 2 rub and unbalance parameters, set explicitly in every run so that a
+  geometry file's own rub section does not change the case.
 """
 import argparse
 import concurrent.futures as cf
@@ -25,9 +33,17 @@ FMU = os.path.join(os.environ.get("CARGO_TARGET_DIR", os.path.join(ROOT, "target
 BIN = os.path.join(os.environ.get("CARGO_TARGET_DIR", os.path.join(ROOT, "target")), "release",
                    "dual-rotor")
 DEFAULT_OUT = os.path.join(ROOT, "out", "paper")
+DATA = os.path.join(ROOT, "data")
+DEFAULT_GEOMETRY = os.path.join(DATA, "default-geometry.json")
 DT = 1e-4
 R_DISC = 0.2331  # m, rim radius of disc 1 (paper, Table 2)
 UM = 1e6
+TABLE2 = {
+    "rub.enabled": True, "rub.clearance": 1e-4, "rub.casing_offset_x": 8e-5,
+    "rub.casing_offset_y": 0.0, "rub.stiffness": 8e6, "rub.friction": 0.3,
+    "disc[1].unbalance": 156e-6, "disc[2].unbalance": 156e-6, "disc[3].unbalance": 156e-6,
+    "disc[4].unbalance": 156e-6,
+}
 
 OUTPUTS = ["disc[1].ux", "disc[1].uy", "disc[1].rz", "disc[3].rz", "casing.node[2].ux",
            "casing.node[2].uy", "casing.node[2].ax", "casing.node[2].ay", "rub.normal_force",
@@ -40,20 +56,55 @@ def parser(doc, **defaults):
     ap.add_argument("--out", default=DEFAULT_OUT, help="output directory (default out/paper/)")
     ap.add_argument("--fmu", default=FMU, help="path of DualRotorCasing.fmu")
     ap.add_argument("--clearance", type=float, default=None,
-                    help="rub clearance c in m (default: the FMU's, 1e-4 m as in Table 2)")
+                    help="rub clearance c in m (default 1e-4 m as in Table 2)")
+    ap.add_argument("--geometry", default=None,
+                    help="geometry file, or the name of a geometry shipped in data/ "
+                         "(default: the FMU's default geometry)")
     return ap
 
 
+class Geometry:
+    """The geometry a script runs: `path` the JSON file (absolute), `fmu_value` what goes into
+    `model.geometry` (None: leave the FMU's default), `cli` the `--geometry` arguments of the
+    `dual-rotor` tool, `name` for titles, `data` the parsed file, `disc_radius` R_d of the rub
+    disc."""
+
+    def __init__(self, spec=None):
+        import json
+        if spec is None:
+            self.path, self.fmu_value, self.name = DEFAULT_GEOMETRY, None, "default geometry"
+        else:
+            path = spec if os.path.exists(spec) else os.path.join(DATA, spec)
+            if not os.path.exists(path):
+                raise SystemExit(f"geometry {spec!r}: no such file (nor data/{spec})")
+            self.path = os.path.abspath(path)
+            self.fmu_value = self.path
+            self.name = os.path.basename(self.path)
+        with open(self.path) as fh:
+            self.data = json.load(fh)
+        self.cli = [] if self.fmu_value is None else ["--geometry", self.path]
+        self.disc_radius = float(self.data.get("rub", {}).get("disc_radius_m", R_DISC))
+
+    def start_values(self):
+        return {} if self.fmu_value is None else {"model.geometry": self.fmu_value}
+
+
+def geometry(a):
+    """The Geometry of the parsed arguments (its --geometry option)."""
+    return Geometry(getattr(a, "geometry", None))
+
+
 def clearance_text(a):
-    """'c = 100 um' (the default) or the --clearance given, for titles."""
+    """'default geometry, c = 100 um' (the geometry and the clearance run), for titles."""
     c = getattr(a, "clearance", None)
-    return f"c = {(1e-4 if c is None else c) * 1e6:g} um"
+    return f"{geometry(a).name}, c = {(1e-4 if c is None else c) * 1e6:g} um"
 
 
 def start(a, **extra):
-    """Start values shared by the figure scripts: the linear steady state as initial condition,
-    the --clearance option if given, and any extra name=value pairs."""
-    sv = {"solver.start_steady": True}
+    """Start values shared by the figure scripts: the --geometry option, the linear steady state
+    as initial condition, the Table 2 parameters (with --clearance if given), and any extra
+    name=value pairs."""
+    sv = {**geometry(a).start_values(), "solver.start_steady": True, **TABLE2}
     if getattr(a, "clearance", None) is not None:
         sv["rub.clearance"] = a.clearance
     sv.update(extra)
@@ -131,12 +182,14 @@ def freq_lines(rpm, eta):
             "2f1": 2 * f1, "f1+f2": f1 + f2, "2f2": 2 * f2}
 
 
-def campbell(eta, rpm_from, rpm_to, rpm_step, modes=12, bin_path=BIN):
-    """Rows of `dual-rotor campbell` as dicts (lp_rpm, mode, frequency_hz as floats/ints)."""
+def campbell(eta, rpm_from, rpm_to, rpm_step, modes=12, bin_path=BIN, geometry_args=()):
+    """Rows of `dual-rotor campbell` as dicts (lp_rpm, mode, frequency_hz as floats/ints);
+    geometry_args: Geometry.cli (empty: the tool's default geometry)."""
     import csv
     import io
     import subprocess
-    out = subprocess.run([bin_path, "campbell", "--eta", str(eta), "--rpm-from", str(rpm_from),
+    out = subprocess.run([bin_path, "campbell", *geometry_args, "--eta", str(eta),
+                          "--rpm-from", str(rpm_from),
                           "--rpm-to", str(rpm_to), "--rpm-step", str(rpm_step), "--modes",
                           str(modes)], check=True, capture_output=True, text=True).stdout
     rows = list(csv.DictReader(io.StringIO(out)))
@@ -248,3 +301,30 @@ def spec_plot(ax, f, A, *args, **kw):
         ax.plot(f, A, *args, **kw)
         ax.text(0.5, 0.92, f"{kw.get('label', 'signal')} identically zero", transform=ax.transAxes,
                 ha="center", va="top", fontsize=8)
+
+
+def spectral_lines(x, named, n=4, dt=DT, fmin=1.0, fmax=400.0, rel=0.01):
+    """The n strongest spectral lines of x in (fmin, fmax) Hz: local maxima of the Hann spectrum
+    above rel x the largest, strongest first, as dicts hz, amplitude, name (the entry of `named`,
+    a dict name -> Hz, within two bins of the line, else None). Empty if x is identically
+    constant."""
+    f, A = spectrum(x, dt)
+    band = np.flatnonzero((f > fmin) & (f < fmax))
+    if band.size < 3 or not np.any(A[band] > 0):
+        return []
+    a = A[band]
+    peaks = [i for i in range(1, len(a) - 1) if a[i] >= a[i - 1] and a[i] > a[i + 1]
+             and a[i] >= rel * a.max()]
+    peaks.sort(key=lambda i: -a[i])
+    out = []
+    for i in peaks[:n]:
+        hz = float(f[band[i]])
+        near = [(abs(v - hz), k) for k, v in named.items() if abs(v - hz) <= 2 * f[1]]
+        out.append({"hz": hz, "amplitude": float(a[i]), "name": min(near)[1] if near else None})
+    return out
+
+
+def lines_text(lines, scale=1e6, unit="urad"):
+    """'26.0 Hz (f2-f1) 12.3 urad, 85.0 Hz (f2) 4.1 urad' for spectral_lines() output."""
+    return ", ".join(f"{x['hz']:.1f} Hz{' (' + x['name'] + ')' if x['name'] else ''} "
+                     f"{x['amplitude'] * scale:.3g} {unit}" for x in lines) or "none (zero)"

@@ -3,7 +3,8 @@
 
 Runs the existing scripts/plot_campbell.py --out DIR, which computes the whirl and torsional
 natural frequencies of the linear model over the LP speed range and writes
-campbell_eta+1.7.csv, campbell_eta-1.7.csv and campbell.png.
+campbell_eta+1.7.csv, campbell_eta-1.7.csv and campbell.png, for the --geometry given (default: the FMU's
+default geometry).
 
 Signal processing: none. The frequencies are eigenvalues of the linear model at each speed (no
 time simulation, so there is no transient, window or FFT).
@@ -22,7 +23,8 @@ def main():
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
     script = os.path.join(common.ROOT, "scripts", "plot_campbell.py")
-    cmd = [sys.executable, script, "--out", a.out, "--rpm-step", str(a.rpm_step)]
+    cmd = [sys.executable, script, "--out", a.out, "--rpm-step", str(a.rpm_step),
+           *common.geometry(a).cli]
     print(" ".join(cmd), flush=True)
     return subprocess.call(cmd)
 

@@ -91,7 +91,8 @@ def main():
     for name, rows in (("fig4_cases.csv", cases), ("fig4_orders.csv", orders)):
         with open(os.path.join(a.out, name), "w") as fh:
             fh.write("\n".join(rows) + "\n")
-    xs = [c for c in common.crossings(common.campbell(a.eta, 0, a.rpm_to + 200, 20, bin_path=a.bin),
+    xs = [c for c in common.crossings(common.campbell(a.eta, 0, a.rpm_to + 200, 20, bin_path=a.bin,
+                                                      geometry_args=common.geometry(a).cli),
                                       a.eta) if a.rpm_from <= c["rpm"] <= a.rpm_to]
     with open(os.path.join(a.out, "fig4_resonances.csv"), "w") as fh:
         fh.write("line,whirl,k,campbell_rpm,frequency_hz\n")

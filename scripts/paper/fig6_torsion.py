@@ -2,19 +2,26 @@
 """Fig. 6: torsional response at 2300 rev/min, eta = -1.7 (the Fig. 5 case).
 
 Waveforms of the torsional twist disc[1].rz (LP compressor disc) and disc[3].rz (HP compressor
-disc), and the rim displacement of disc 1, R_d * (theta - mean theta) (R_d = 0.2331 m: the
-torsional vibration about the static twist that the mean rub torque sets), compared with its
+disc), and the rim displacement of disc 1, R_d * (theta - mean theta) (R_d the rub disc's
+radius from the geometry file, 0.2331 m: the torsional vibration about the static twist that
+the mean rub and drag torques set), compared with its
 lateral whirl radius |u| = sqrt(ux^2 + uy^2): the comparison the paper's conclusion 2 needs,
 since radians and metres do not compare directly. Both are compared as peaks over the kept
-window.
+window. The HP compressor disc's twist is driven only through the unbalance's
+lateral-torsional coupling (the torque U (x'' sin psi - y'' cos psi) that each disc's unbalance
+puts on its torsion DOF; the LP rub reaches the HP spool laterally through the inter-shaft
+bearing): its amplitude (peak |theta - mean|) and its strongest spectral lines, each named by
+the combination frequency it sits on (within two bins), are printed and written to
+fig6_summary.json, as are disc 1's.
 
 Signal processing: 3 s simulated from the linear steady state (solver.start_steady = true),
 1e-4 s communication step; the first 1 s is discarded as transient (the slowest mode decays at
 least like exp(-2.5 t), so the start disturbance is below 10 % by 1 s). The remaining 2 s
 (20 000 samples) are Hann-windowed, one FFT of 20 000 points, resolution 0.5 Hz, for the
 torsional spectra.
-Writes fig6_torsion.csv, fig6_torsion.png.
+Writes fig6_torsion.csv, fig6_torsion.png, fig6_summary.json.
 """
+import json
 import os
 import sys
 
@@ -32,8 +39,9 @@ def main():
     os.makedirs(a.out, exist_ok=True)
     s, _ = run(a)
     t = s["time"]
+    rd = common.geometry(a).disc_radius
     theta = s["disc[1].rz"]
-    rim = common.R_DISC * (theta - theta.mean())
+    rim = rd * (theta - theta.mean())
     lat = np.hypot(s["disc[1].ux"], s["disc[1].uy"])
     common.save_csv(os.path.join(a.out, "fig6_torsion.csv"),
                     {"time": t, "disc1_rz_rad": s["disc[1].rz"], "disc3_rz_rad": s["disc[3].rz"],
@@ -74,15 +82,24 @@ def main():
     print(f"{a.rpm:.0f} rev/min, eta = {a.eta}: {note}")
     print(f"peak |disc 1 rz| = {np.abs(s['disc[1].rz']).max():.3e} rad, "
           f"peak |disc 3 rz| = {np.abs(s['disc[3].rz']).max():.3e} rad")
-    print(f"mean twist of disc 1 {theta.mean():.3e} rad (rim {common.R_DISC * theta.mean() * common.UM:.3f} um)")
+    print(f"mean twist of disc 1 {theta.mean():.3e} rad (rim {rd * theta.mean() * common.UM:.3f} um)")
+    ratio = np.abs(rim).max() / max(lat.max(), 1e-30)
     print(f"peak rim vibration R_d*(theta - mean) = {np.abs(rim).max() * common.UM:.4f} um vs "
-          f"peak lateral amplitude {lat.max() * common.UM:.3f} um "
-          f"(ratio {np.abs(rim).max() / max(lat.max(), 1e-30):.2e})")
-    if frac == 0:
-        print("note: without contact there is no rub torque, and the unbalance alone does not excite "
-              "torsion in this model, so both twists are identically zero; run with --rpm 3000 or a "
-              "smaller --clearance for a rubbing case")
-    print(f"wrote {a.out}/fig6_torsion.csv, fig6_torsion.png")
+          f"peak lateral amplitude {lat.max() * common.UM:.3f} um (ratio {ratio:.3f})")
+    th3 = s["disc[3].rz"]
+    l1, l3 = common.spectral_lines(theta, lines), common.spectral_lines(th3, lines)
+    print(f"disc 1 twist lines: {common.lines_text(l1)}")
+    print(f"disc 3 (HP compressor) twist: peak |theta - mean| {np.abs(th3 - th3.mean()).max():.3e} rad, "
+          f"mean {th3.mean():.3e} rad; lines: {common.lines_text(l3)}")
+    summary = {"rpm": a.rpm, "eta": a.eta, "geometry": common.geometry(a).name,
+               "contact": frac, "disc_radius": rd, "whirl_peak": float(lat.max()),
+               "rim_twist_peak": float(np.abs(rim).max()), "ratio": float(ratio),
+               "disc1_twist_mean": float(theta.mean()), "disc1_lines": l1,
+               "disc3_twist_peak": float(np.abs(th3 - th3.mean()).max()),
+               "disc3_twist_mean": float(th3.mean()), "disc3_lines": l3}
+    with open(os.path.join(a.out, "fig6_summary.json"), "w") as fh:
+        json.dump(summary, fh, indent=1)
+    print(f"wrote {a.out}/fig6_torsion.csv, fig6_torsion.png, fig6_summary.json")
     return 0
 
 

@@ -53,6 +53,10 @@ def main():
         print(f"{name} (casing.model={model}): {note}; peak |disc 1| {pk['disc1_peak_um']:.3f} um, "
               f"peak |casing| {pk['casing_peak_um']:.3f} um, peak F_N {pk['peak_normal_force_N']:.2f} N")
     common.save_csv(os.path.join(a.out, "fig7_peaks.csv"), {k: [r[k] for r in rows] for k in rows[0]})
+    pm, beam = rows[0]["disc1_peak_um"], rows[1]["disc1_peak_um"]
+    print(f"point-mass casing: disc 1 peak {pm:.2f} um against {beam:.2f} um with the beam casing: "
+          f"{'smaller' if pm < beam else 'NOT smaller'} ({100 * (pm / beam - 1):+.1f} %), as the paper "
+          f"finds {'' if pm < beam else 'NOT '}")
     for fg, nm in ((fw, "waveform"), (fo, "orbit"), (fs, "spectrum")):
         fg.suptitle(f"Fig. 7 {nm}: {a.rpm:.0f} rev/min, eta = {a.eta}, {common.clearance_text(a)}; "
                     "point-mass vs beam casing",
