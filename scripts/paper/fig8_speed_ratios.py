@@ -173,9 +173,9 @@ def campbell_figure(a):
                    label=f"band of f2 over the ratios ({min(ae) * f1:.0f}-{max(ae) * f1:.0f} Hz)")
         ax.set_title(title, fontsize=9)
         ax.set_xlabel("|eta|")
-        ax.set_ylim(0, 180)
+        ax.set_ylim(0, 200)
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=7, loc="upper left")
+        ax.legend(fontsize=7, loc="upper left", ncol=2)
         for x in xs:
             print(f"eta = {x['eta']:+.1f}: f2 = {x['f2_hz']:.1f} Hz, nearest {whirl} mode "
                   f"{x['f2_nearest_hz']:.1f} Hz ({x['f2_detuning_pct']:+.1f} %); {whirl} modes "
