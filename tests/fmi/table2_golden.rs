@@ -4,7 +4,9 @@
 //! written with `GOLDEN_RECORD=1 cargo test --release --test fmi table2_golden`); a
 //! restructuring that changes no physics must reproduce them exactly. The recording is of the
 //! engine-scale geometry (the default before the paper-fit design), so the case runs with
-//! `model.geometry` = `engine-scale-geometry.json`.
+//! `model.geometry` = `engine-scale-geometry.json`. It also predates the unbalance coupling, so
+//! the case runs with `model.unbalance_coupling` false; outputs added since (the coupling's
+//! torques, the damping power) are not in it.
 
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
