@@ -18,7 +18,7 @@ import sys
 
 import numpy as np
 import pytest
-from fmpy import read_model_description, simulate_fmu
+from fmpy import simulate_fmu
 
 from conftest import BIN, ROOT
 
@@ -30,7 +30,9 @@ import geometry_targets as gt  # noqa: E402
 GEOMETRY = common.Geometry(os.environ.get("PAPER_GEOMETRY") or None)
 UM = 1e6
 DT = 1e-4
-STOP, DISCARD = 2.5, 1.0  # s; 1.5 s kept: 0.67 Hz resolution
+# s; 1.5 s kept: 0.67 Hz resolution. The default's full annular rub at 3000 rev/min settles
+# slowly (its f1 line grows from 4.3 to 7.1 um between 2.5 and 4 s), so 2.5 s are discarded.
+STOP, DISCARD = 4.0, 2.5
 W = 3000 * np.pi / 30  # rad/s, LP speed of the Table 2 case
 OUT = ["disc[1].ux", "disc[1].uy", "disc[1].rz", "rub.normal_force", "rub.contact",
        "lp.rub_torque", "lp.drive_torque"]
@@ -173,11 +175,9 @@ def geometry_sv():
     return GEOMETRY.start_values()
 
 
-def coupling_off(fmu):
-    """Start values that switch the unbalance's lateral-torsional coupling off, for a check of
-    the rub torque's path alone (empty for an FMU without that parameter)."""
-    names = {v.name for v in read_model_description(fmu).modelVariables}
-    return {"model.unbalance_coupling": False} if "model.unbalance_coupling" in names else {}
+# Start values that switch the unbalance's lateral-torsional coupling off, for a check of the
+# rub torque's path alone.
+COUPLING_OFF = {"model.unbalance_coupling": False}
 
 
 def run(fmu, eta, rub=True, extra=None):
@@ -244,7 +244,7 @@ def test_rub_torque_twists_the_lp_shaft_by_its_static_compliance(fmu):
     unbalance's coupling off, the rub is the only torque on the LP shaft; over a stationary
     window the inertial and damping torques average out, so the mean twist of disc 1 is the
     static twist of the mean rub torque, and the mean clamp reaction balances it."""
-    rub = run(fmu, -1.7, extra=coupling_off(fmu))
+    rub = run(fmu, -1.7, extra=COUPLING_OFF)
     T = rub["lp.rub_torque"].mean()
     assert T < 0  # friction opposes the positive LP spin
     theta = rub["disc[1].rz"]
