@@ -55,6 +55,7 @@ import json
 import os
 import subprocess
 import sys
+import tempfile
 import time
 
 import numpy as np
@@ -91,8 +92,29 @@ def cli(bin_path, *args, timeout=120):
     return rows
 
 
-def table1(gargs, bin_path):
-    rows = cli(bin_path, "modal", *gargs, "--modes", 8)
+def undamped(data):
+    """A copy of a geometry's data with every damping removed (Rayleigh alpha and beta, the
+    bearings' c), for the undamped natural frequencies Table 1 is compared with."""
+    g = json.loads(json.dumps(data))
+    for k in ("rayleigh_alpha_per_s", "rayleigh_beta_s"):
+        if k in g.get("damping", {}):
+            g["damping"][k] = 0.0
+    for b in g.get("bearings", []):
+        for k in ("cxx_N_s_per_m", "cyy_N_s_per_m"):
+            if k in b:
+                b[k] = 0.0
+    return g
+
+
+def table1(data, bin_path):
+    """Table 1 against the undamped natural frequencies at rest (`dual-rotor modal` on the
+    geometry with its damping removed; the CLI reports damped frequencies)."""
+    with tempfile.NamedTemporaryFile("w", suffix=".json", delete=False) as fh:
+        json.dump(undamped(data), fh)
+    try:
+        rows = cli(bin_path, "modal", "--geometry", fh.name, "--modes", 8)
+    finally:
+        os.unlink(fh.name)
     out = []
     for r, ref, typ in zip(rows, TABLE1, TABLE1_TYPES):
         err = 100.0 * (r["frequency_hz"] - ref) / ref
@@ -306,7 +328,7 @@ def evaluate(geometry=None, fmu=common.FMU, bin_path=common.BIN, workers=2, stop
                "title": gdata.get("title"), "stop_s": stop, "keep_s": keep, "table2": TABLE2,
                "extra": extra or {}, "disc_radius": rd, "sweep_step": sweep_step}
     summary["plausibility"] = plausibility(gdata)
-    summary["table1"] = table1(g.cli, bin_path)
+    summary["table1"] = table1(g.data, bin_path)
     summary["resonances"] = resonances(g.cli, bin_path)
     summary["campbell_3000"] = campbell_3000(g.cli, bin_path)
     if not run_fmu:
