@@ -211,3 +211,43 @@ fn the_mean_unbalance_torque_is_the_whirl_drag() {
         );
     }
 }
+
+/// A restart of the loads (an input set to the value it has) solves `M a = B p(a) - D v - K u`
+/// with the coupling's acceleration-dependent forces, so it continues the trajectory the step
+/// left: the twists and whirl after another 0.1 s match an uninterrupted run's. A restart that
+/// left the unbalance torque out would jump the twist accelerations by `T_z / I_p`.
+#[test]
+fn a_restart_continues_the_coupled_motion() {
+    let run = |restart: bool| {
+        let mut s = start(
+            config(CasingModel::Beam, TorsionBc::DriveClamped, true),
+            [U; 4],
+        );
+        s.advance(0.1).unwrap();
+        if restart {
+            for k in 0..4 {
+                s.set_unbalance(k, U).unwrap();
+            }
+        }
+        s.advance(0.1).unwrap();
+        let m = s.model();
+        let disc = |k: usize, dof: Dof, which: usize| {
+            let d = &m.discs[k];
+            s.node_value(d.structure, d.node, dof, which)
+        };
+        [
+            disc(0, Dof::Rz, 0),
+            disc(2, Dof::Rz, 0),
+            disc(0, Dof::Ux, 0),
+            disc(0, Dof::Rz, 2),
+            disc(2, Dof::Rz, 2),
+        ]
+    };
+    let (plain, restarted) = (run(false), run(true));
+    for (i, (a, b)) in plain.iter().zip(&restarted).enumerate() {
+        assert!(
+            (a - b).abs() <= 1e-6 * a.abs(),
+            "reading {i}: {a:e} uninterrupted, {b:e} after a restart"
+        );
+    }
+}
