@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""Evaluate a geometry against the paper's targets (issue 11), print each with its number, and
-write a JSON summary.
+"""Evaluate a geometry against the paper's targets (docs/paper-reproduction.md), print each
+with its number, and write a JSON summary.
 
     .venv/bin/python scripts/geometry_targets.py                 # the FMU's default geometry
     .venv/bin/python scripts/geometry_targets.py engine-scale-geometry.json   # or any file

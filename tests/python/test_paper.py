@@ -1,6 +1,6 @@
-"""The paper's targets (Ma et al. 2018, issue 11) for the default model, through the packed FMU.
+"""The paper's targets (Ma et al. 2018; docs/paper-reproduction.md) for the default model, through the packed FMU.
 
-Each target is one test that asserts the paper's published number or the issue's bound, with the
+Each target is one test that asserts the paper's published number or the target's bound, with the
 measured number in its message; docs/paper-reproduction.md gives the same numbers. Where the
 paper cannot be met (conclusion 3 at some speed ratios), the test asserts the documented
 behaviour and its Campbell reason. Most tests share one evaluation, scripts/geometry_targets.py's
