@@ -4,7 +4,17 @@ eta = HP/LP x rub clearances, one summary row per case in one CSV table.
 Run it as scripts/sweep (which sets up the venv and the FMU first); scripts/sweep --help lists
 the options. Each case is one fmpy simulation from the linear steady state
 (solver.start_steady = true) at a 1e-4 s communication step; the first --discard seconds are
-dropped as transient and the rest is summarised (see summarize()).
+dropped as transient and the rest is summarised (see summarize()). Every other parameter is the
+FMU's default (the default geometry, data/default-geometry.json, and Table 2's rub values) unless
+given with --geometry NAME (a geometry the FMU ships, e.g. engine-scale-geometry.json, or a file's
+path) or --set NAME=VALUE (any parameter or input start value of the FMU, repeatable); these are
+the case's `settings`, part of its identity.
+
+Default grid, LP 2000, 3000, 4000 rev/min x eta = -1.7, +1.7 x c = 100 um, 8 um on the default
+geometry: 2000 rev/min lies below point B (the LP line's first forward resonance, 2374 rev/min),
+3000 rev/min is the Table 2 case (full annular rub at eta = -1.7) and 4000 rev/min lies between
+the first and the second lateral pair; the 8 um clearance shows how the rub grows as the gap
+closes (see scripts/README.md for what the default grid gives).
 
 Default time, 2 s simulated with the first 1 s discarded (as scripts/paper/fig4_cascade.py):
 starting from the steady unbalance response only the rub-induced disturbance has to settle, and
@@ -15,7 +25,7 @@ between two bins loses at most the Hann scalloping loss (15 %).
 
 The table is written row by row as results arrive (flushed after each), so an interrupted sweep
 loses only the cases still running. A case is identified by (lp_rpm, eta, clearance_m, stop_s,
-discard_s); running again into the same table skips every case already in it, ok or failed
+discard_s, settings); running again into the same table skips every case already in it, ok or failed
 (--retry-failed redoes the failed ones). Failed cases are rows too: status `discard` (the FMU
 refused a step, fmi2Discard: the response ran away), `error` (the FMU reported an error, for
 example for an invalid parameter value) or `exception` (anything else, for instance a worker
@@ -45,7 +55,8 @@ OUTPUTS = ["disc[1].ux", "disc[1].uy", "casing.node[2].ux", "casing.node[2].uy",
 LINES = ("f1", "f2", "f2-f1", "2f1-f2", "f1+f2")
 N_PEAKS = 3
 
-KEY = ["lp_rpm", "eta", "clearance_m", "stop_s", "discard_s"]
+NUMERIC_KEY = ["lp_rpm", "eta", "clearance_m", "stop_s", "discard_s"]
+KEY = NUMERIC_KEY + ["settings"]
 SUMMARY = (["disc1_peak_m", "disc1_rms_m", "casing_peak_m", "normal_force_peak_n",
             "normal_force_rms_n", "friction_force_peak_n", "contact_fraction"]
            + [f"peak{i}_{u}" for i in range(1, N_PEAKS + 1) for u in ("hz", "m")]
@@ -85,14 +96,88 @@ def parse_values(text):
     return list(dict.fromkeys(out))  # unique, in order
 
 
-def grid(rpms, etas, clearances, stop, discard):
-    """The cases, LP speed outermost: a list of dicts with the KEY fields."""
-    return [dict(zip(KEY, (n, e, c, float(stop), float(discard))))
+def grid(rpms, etas, clearances, stop, discard, settings=""):
+    """The cases, LP speed outermost: a list of dicts with the KEY fields (settings: the text
+    of settings_text())."""
+    return [dict(zip(KEY, (n, e, c, float(stop), float(discard), settings)))
             for n in rpms for e in etas for c in clearances]
 
 
 def key(row):
-    return tuple(float(row[k]) for k in KEY)
+    return tuple(float(row[k]) for k in NUMERIC_KEY) + (row.get("settings") or "",)
+
+
+# -- settings: further start values of every case ---------------------------------------------
+
+class SettingError(ValueError):
+    """A --set or --geometry the sweep cannot pass on: `item` as given, `reason` why."""
+
+    def __init__(self, item, reason):
+        super().__init__(f"{item!r}: {reason}")
+        self.item, self.reason = item, reason
+
+
+def geometry_value(spec):
+    """What --geometry SPEC puts into `model.geometry`: the name of a geometry the FMU ships
+    (data/ holds them: the FMU finds the name in its resources, on every worker) as given, else
+    an existing file's absolute path."""
+    if os.sep not in spec and os.path.isfile(os.path.join(common.DATA, spec)):
+        return spec
+    if os.path.isfile(spec):
+        return os.path.abspath(spec)
+    raise SettingError(spec, f"no such geometry file, nor a shipped one (data/{spec})")
+
+
+def settings_text(items):
+    """'NAME=VALUE' items as the case's settings text: sorted by name, ';'-separated, each name
+    once (the last given wins), so that the same settings always read the same."""
+    out = {}
+    for item in items:
+        name, sep, value = item.partition("=")
+        name, value = name.strip(), value.strip()
+        if not sep or not name:
+            raise SettingError(item, "expected NAME=VALUE")
+        if ";" in item:
+            raise SettingError(item, "';' separates settings in the table; it cannot be in one")
+        if name in ("lp.speed", "hp.speed", "rub.clearance", "solver.start_steady"):
+            raise SettingError(item, "set by the grid itself (--rpm, --eta, --clearance)")
+        out[name] = value
+    return ";".join(f"{n}={out[n]}" for n in sorted(out))
+
+
+def parse_setting(value):
+    """A setting's text as an FMU start value: true/false a Boolean, a number a Real (fmpy
+    converts it for an Integer variable), anything else a String."""
+    low = value.lower()
+    if low in ("true", "false"):
+        return low == "true"
+    try:
+        return float(value)
+    except ValueError:
+        return value
+
+
+def settings_values(text):
+    """The settings text back as {name: start value}."""
+    return {n: parse_setting(v) for n, _, v in (i.partition("=") for i in text.split(";") if i)}
+
+
+def check_settings(text, fmu):
+    """Every setting names a parameter or input of the FMU, of a type its value can be: fail
+    early, before a cluster starts, rather than with one error row per case."""
+    from fmpy import read_model_description
+    variables = {v.name: v for v in read_model_description(fmu).modelVariables}
+    for item in text.split(";"):
+        name, _, raw = item.partition("=")
+        value = parse_setting(raw)
+        v = variables.get(name)
+        if v is None or v.causality not in ("parameter", "input"):
+            raise SettingError(item, "not a parameter or input of the FMU")
+        if v.type == "Boolean" and not isinstance(value, bool):
+            raise SettingError(item, f"{name} is a Boolean: give true or false")
+        if v.type in ("Real", "Integer") and (isinstance(value, bool)
+                                              or not isinstance(value, float)):
+            raise SettingError(item, f"{name} is a {v.type}: give a number")
 
 
 # -- one case ---------------------------------------------------------------------------------
@@ -137,7 +222,8 @@ def summarize(r, rpm, eta, discard, dt=common.DT):
 
 
 def start_values(case):
-    return {"solver.start_steady": True, "rub.clearance": case["clearance_m"]}
+    return {**settings_values(case.get("settings") or ""), "solver.start_steady": True,
+            "rub.clearance": case["clearance_m"]}
 
 
 def run_case(case, fmu):
@@ -326,6 +412,13 @@ def parser():
                          f"(default {DEFAULT_GRID['eta']})")
     ap.add_argument("--clearance", default=DEFAULT_GRID["clearance"],
                     help=f"rub clearances in m (default {DEFAULT_GRID['clearance']})")
+    ap.add_argument("--geometry", default=None, metavar="NAME|FILE",
+                    help="model.geometry of every case: a geometry the FMU ships "
+                         "(engine-scale-geometry.json) or a file's path (default: the FMU's "
+                         "default geometry)")
+    ap.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
+                    help="a further start value of every case (a parameter or input of the "
+                         "FMU, e.g. rub.friction=0.2); repeatable")
     ap.add_argument("--stop", type=float, default=2.0,
                     help="simulated time per case, s (default 2)")
     ap.add_argument("--discard", type=float, default=1.0,
@@ -351,6 +444,10 @@ def main(argv=None):
                                     ("--rpm", "--eta", "--clearance")))
     try:
         rpms, etas, cls = parse_values(a.rpm), parse_values(a.eta), parse_values(a.clearance)
+        items = list(a.set)
+        if a.geometry is not None:
+            items.append(f"model.geometry={geometry_value(a.geometry)}")
+        settings = settings_text(items)
     except ValueError as e:
         ap.error(str(e))
     if not 0 <= a.discard < a.stop:
@@ -359,7 +456,12 @@ def main(argv=None):
         ap.error("--workers must be at least 1")
     out = os.path.abspath(a.out)
     os.makedirs(os.path.dirname(out), exist_ok=True)
-    cases = grid(rpms, etas, cls, a.stop, a.discard)
+    if settings and os.path.isfile(a.fmu):
+        try:
+            check_settings(settings, a.fmu)
+        except SettingError as e:
+            ap.error(f"--set {e}")
+    cases = grid(rpms, etas, cls, a.stop, a.discard, settings)
     if a.dry_run:
         rows = {key(r): r for r in read_table(out)}
         w = csv.writer(sys.stdout, lineterminator="\n")

@@ -1,9 +1,12 @@
 """scripts/sweep: a tiny parameter study on a LocalCluster of 2 workers through the packed FMU.
 
-One grid of three cases at LP 3000 rev/min, eta = -1.7 (the Table 2 case) with the clearances
-1e-4 m (Table 2: rubs, bounded), 8e-6 m (runs away within a second: fmi2Discard) and -1e-5 m (the FMU
-rejects it: fmi2Error), 1.25 s each with 0.25 s discarded, plus a second grid of one 0.5 s case
-at 2500 rev/min run into the same table.
+One grid of three cases at LP 3000 rev/min, eta = -1.7 (the Table 2 case) on the engine-scale
+geometry (--geometry engine-scale-geometry.json) with the clearances 1e-4 m (Table 2: partial rub,
+bounded), 8e-6 m (runs away within a second: fmi2Discard) and -1e-5 m (the FMU rejects it:
+fmi2Error), 1.25 s each with 0.25 s discarded, plus a second grid of one 0.5 s case at 2500
+rev/min on the default geometry run into the same table. The engine-scale geometry is pinned
+because a refused step needs a case that runs away: on the default geometry every case of the
+default grid, 8 um at 3000 rev/min included, stays bounded (its Fig. 4 sweep is bounded too).
 """
 import csv
 import math
@@ -22,13 +25,14 @@ import sweep  # noqa: E402
 
 SWEEP = os.path.join(ROOT, "scripts", "sweep")
 GRID_A = ["--rpm", "3000", "--eta", "-1.7", "--clearance", "1e-4,8e-6,-1e-5", "--stop", "1.25",
-          "--discard", "0.25"]
+          "--discard", "0.25", "--geometry", "engine-scale-geometry.json"]
 GRID_B = ["--rpm", "2500", "--eta", "-1.7", "--clearance", "1e-4", "--stop", "0.5",
           "--discard", "0.1"]
-TABLE2 = (3000.0, -1.7, 1e-4, 1.25, 0.25)
-DIVERGES = (3000.0, -1.7, 8e-6, 1.25, 0.25)
-INVALID = (3000.0, -1.7, -1e-5, 1.25, 0.25)
-SHORT = (2500.0, -1.7, 1e-4, 0.5, 0.1)
+ENGINE_SCALE = "model.geometry=engine-scale-geometry.json"
+TABLE2 = (3000.0, -1.7, 1e-4, 1.25, 0.25, ENGINE_SCALE)
+DIVERGES = (3000.0, -1.7, 8e-6, 1.25, 0.25, ENGINE_SCALE)
+INVALID = (3000.0, -1.7, -1e-5, 1.25, 0.25, ENGINE_SCALE)
+SHORT = (2500.0, -1.7, 1e-4, 0.5, 0.1, "")
 
 
 def run_sweep(fmu, out, *args):
@@ -79,8 +83,9 @@ def test_one_row_per_case_with_finite_summaries(swept):
         assert not v["peak3_m"] >= v["peak2_m"]  # smaller, or absent (nan)
         assert max(v["amp_f2-f1_m"], v["amp_2f1-f2_m"], v["amp_f1+f2_m"]) < v["peak2_m"]
         assert 0 < float(r["cpu_s"]) <= float(r["wall_s"]) and r["worker"] and r["finished_utc"]
-    # The Table 2 case rubs, with friction mu = 0.3 fully sliding at the force peak; at 2500
-    # rev/min disc 1 stays clear of the casing (linear whirl below the clearance).
+    # The Table 2 case on the engine-scale geometry rubs, with friction mu = 0.3 fully sliding at
+    # the force peak; at 2500 rev/min on the default geometry disc 1 stays clear of the casing
+    # (linear whirl below the clearance).
     v = {c: float(by[TABLE2][c]) for c in sweep.SUMMARY}
     assert 0.02 < v["contact_fraction"] < 0.2 and v["normal_force_peak_n"] > 10
     assert v["friction_force_peak_n"] == pytest.approx(0.3 * v["normal_force_peak_n"], rel=0.02)
@@ -126,7 +131,7 @@ def test_rerun_skips_finished_cases(swept, fmu):
 
 def test_case_identical_to_a_direct_fmpy_run(swept, fmu):
     _, by = rows_by_case(swept[0])
-    rpm, eta, c, stop, discard = SHORT
+    rpm, eta, c, stop, discard, _ = SHORT
     w = rpm * np.pi / 30
     r = simulate_fmu(fmu, stop_time=stop, output_interval=1e-4, output=sweep.OUTPUTS,
                      start_values={"lp.speed": w, "hp.speed": eta * w, "rub.clearance": c,
@@ -157,9 +162,40 @@ def test_grid_options_and_dry_run(tmp_path):
                         "--out", str(tmp_path / "t.csv")], capture_output=True, text=True)
     assert p.returncode == 0, p.stderr
     lines = p.stdout.splitlines()
-    assert lines[0] == "lp_rpm,eta,clearance_m,stop_s,discard_s,in_table"
-    assert len(lines) == 1 + 5 * 2 * 2 and lines[1] == "2000.0,-1.7,0.0001,2.0,1.0,"
+    assert lines[0] == "lp_rpm,eta,clearance_m,stop_s,discard_s,settings,in_table"
+    assert len(lines) == 1 + 5 * 2 * 2 and lines[1] == "2000.0,-1.7,0.0001,2.0,1.0,,"
     assert not (tmp_path / "t.csv").exists()
+
+
+def test_settings_are_part_of_a_case(tmp_path, fmu):
+    """--geometry and --set give every case further start values, written sorted into the
+    `settings` column: the same grid with other settings is other cases; names and types are
+    checked against the FMU before anything runs."""
+    assert sweep.settings_text(["rub.friction=0.2", "model.geometry=a.json", "rub.friction=0.25"]) \
+        == "model.geometry=a.json;rub.friction=0.25"
+    assert sweep.settings_values("model.geometry=a.json;rub.enabled=false;rub.friction=0.2") == \
+        {"model.geometry": "a.json", "rub.enabled": False, "rub.friction": 0.2}
+    assert sweep.geometry_value("engine-scale-geometry.json") == "engine-scale-geometry.json"
+    a = sweep.grid([3000.0], [-1.7], [1e-4], 1.0, 0.5)[0]
+    b = sweep.grid([3000.0], [-1.7], [1e-4], 1.0, 0.5, ENGINE_SCALE)[0]
+    assert sweep.key(a) != sweep.key(b)
+    assert sweep.start_values(b) == {"model.geometry": "engine-scale-geometry.json",
+                                     "solver.start_steady": True, "rub.clearance": 1e-4}
+    p = subprocess.run([SWEEP, "--dry-run", "--rpm", "3000", "--eta", "-1.7", "--clearance",
+                        "1e-4", "--geometry", "engine-scale-geometry.json", "--set",
+                        "rub.friction=0.2", "--fmu", fmu, "--out", str(tmp_path / "t.csv")],
+                       capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr
+    assert p.stdout.splitlines()[1] == \
+        f"3000.0,-1.7,0.0001,2.0,1.0,{ENGINE_SCALE};rub.friction=0.2,"
+    for bad, says in ((["--set", "no.such=1"], "not a parameter or input"),
+                      (["--set", "rub.enabled=3"], "give true or false"),
+                      (["--set", "rub.friction=high"], "give a number"),
+                      (["--set", "rub.clearance=1e-5"], "set by the grid"),
+                      (["--geometry", "no-such-geometry.json"], "no such geometry")):
+        p = subprocess.run([SWEEP, "--dry-run", "--fmu", fmu, "--out", str(tmp_path / "t.csv"),
+                            *bad], capture_output=True, text=True)
+        assert p.returncode == 2 and says in p.stderr, (bad, p.stderr)
 
 
 def test_a_row_cut_short_is_dropped_and_rerun(tmp_path):
@@ -169,7 +205,7 @@ def test_a_row_cut_short_is_dropped_and_rerun(tmp_path):
     t.add(dict(case[0], status="error", message="x"))
     t.close()
     with open(path, "a") as fh:
-        fh.write("3000.0,-1.7,0.0002,1.0,0.5,o")  # an interrupted write: no newline
+        fh.write("3000.0,-1.7,0.0002,1.0,0.5,,o")  # an interrupted write: no newline
     todo, ok, failed = sweep.plan(case, path, retry_failed=False)
     assert todo == [case[1]] and ok == [] and failed == [case[0]]
     assert open(path).read().endswith("x,,,,\n")
