@@ -58,7 +58,7 @@ class SpoolDynamics(Fmi2Slave):
         "lp.max_drag_torque": ("N.m", 48.0, "LP compressor drag torque at lp.max_speed"),
         "hp.max_drag_torque": ("N.m", 163.2, "HP compressor drag torque at hp.max_speed"),
         "throttle.start": ("1", (2000 / 4000) ** 2, "throttle before the ramp"),
-        "throttle.end": ("1", (2800 / 4000) ** 2, "throttle after the ramp"),
+        "throttle.end": ("1", (2500 / 4000) ** 2, "throttle after the ramp"),
         "throttle.ramp_start": ("s", 1.0, "time at which the throttle ramp starts"),
         "throttle.ramp_time": ("s", 16.0, "duration of the throttle ramp"),
         "solver.step": ("s", 1e-3, "largest Runge-Kutta substep"),

@@ -107,11 +107,15 @@ def test_ssp_follows_the_standards_rules(package):
     assert float(de.get("startTime")) < float(de.get("stopTime"))
 
 
-# A short run-up through the rub window at the LP line's first forward resonance (2374 rev/min):
-# from 2330 rev/min steady, the throttle ramps to the steady state of 2420 rev/min.
-THROTTLE = [f"spools.throttle.start={(2330 / 4000) ** 2}", f"spools.throttle.end={(2420 / 4000) ** 2}",
+# A short run-up through the rub at the LP line's first forward resonance (point B, 2374 rev/min
+# on the default geometry): from 2350 rev/min steady, the throttle ramps in 1 s to the steady
+# state of 2550 rev/min; with the spools' 2.8 s time constant the LP spool reaches about 2420
+# rev/min in the 2 s run, crossing point B. (The linear steady state it starts from already
+# whirls beyond the clearance, so contact starts at once.)
+THROTTLE = [f"spools.throttle.start={(2350 / 4000) ** 2}", f"spools.throttle.end={(2550 / 4000) ** 2}",
             "spools.throttle.ramp_start=0.0", "spools.throttle.ramp_time=1.0"]
 STOP = 2.0
+POINT_B = 2374.0  # rev/min: scripts/plot_campbell.py, f1 x forward lateral mode 1 at eta = -1.7
 
 
 @pytest.fixture(scope="module")
@@ -126,6 +130,8 @@ def test_coupled_run_up_rubs_and_rolls_back_at_contact(runs):
     (run, stats), (free, free_stats) = runs
     assert stats["refused"] is None and stats["unconverged"] == 0
     assert stats["steps"] == round(STOP / 1e-3)
+    rpm = run["spools.lp.speed"] * RPM
+    assert rpm[0] < POINT_B < rpm[-1], (rpm[0], rpm[-1])  # the run-up crosses point B
     assert np.any(run["rotor.rub.contact"] > 0.5) and not np.any(free["rotor.rub.contact"] > 0.5)
     # Rejections come from the rub torque jumping at contact: none without rub, some with it.
     assert free_stats["rejected"] == 0 and stats["rejected"] > 0
