@@ -4,14 +4,18 @@
 1. Without contact (rub off, Table 2 speeds, from rest, 0.3 s): global error of disc-1 ux
    against a reference run at 1/32 of the largest step, and its observed order.
 2. With rub (Table 2 case, 3 s from the linear steady state, first second discarded): RMS normal
-   force and the disc-1 ux amplitude spectrum at each step against a 4x finer step. The default
-   solver.step is the largest step whose two differences are both below 0.5 %: half the 1 %
-   requirement, as a margin for other speeds and parameters than this one case.
+   force and the disc-1 ux amplitude spectrum at each step against a 4x finer step. Reported:
+   the largest step whose two differences are both below 0.5 %, half the 1 % requirement, as a
+   margin for other speeds and parameters than this one case (the criterion the default
+   solver.step = 1e-4 s was chosen by).
 
-Writes convergence.csv and convergence.png to --out (default out/) and prints a Markdown table.
+--geometry NAME|FILE runs another geometry than the FMU's default (model.geometry: a shipped
+name such as engine-scale-geometry.json, or a file's path). Writes convergence.csv and
+convergence.png to --out (default out/) and prints a Markdown table.
 """
 import argparse
 import csv
+import functools
 import os
 import sys
 from concurrent.futures import ProcessPoolExecutor
@@ -26,12 +30,14 @@ COMM = 4e-4  # a multiple of every step tried
 MARGIN = 0.005
 
 
-def run(args):
+def run(args, geometry=None):
     step, rub, stop, steady = args
     from fmpy import simulate_fmu
-    r = simulate_fmu(FMU, stop_time=stop, output_interval=COMM,
-                     start_values={"lp.speed": W, "hp.speed": -1.7 * W, "rub.enabled": rub,
-                                   "solver.step": step, "solver.start_steady": steady},
+    sv = {"lp.speed": W, "hp.speed": -1.7 * W, "rub.enabled": rub, "solver.step": step,
+          "solver.start_steady": steady}
+    if geometry:
+        sv["model.geometry"] = geometry
+    r = simulate_fmu(FMU, stop_time=stop, output_interval=COMM, start_values=sv,
                      output=["disc[1].ux", "rub.normal_force"])
     return step, rub, r["time"], r["disc[1].ux"], r["rub.normal_force"]
 
@@ -44,14 +50,21 @@ def spectrum(x):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", default=os.path.join(ROOT, "out"))
+    ap.add_argument("--geometry", default=None,
+                    help="model.geometry: a shipped geometry's name or a file's path "
+                         "(default: the FMU's default geometry)")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
+    geometry = a.geometry
+    if geometry and os.path.isfile(geometry):
+        geometry = os.path.abspath(geometry)
+    runner = functools.partial(run, geometry=geometry)
 
     free_jobs = [(h, False, 0.3, False) for h in STEPS + [STEPS[0] / 32]]
     rub_jobs = [(h, True, 3.0, True) for h in sorted(set(STEPS + [h / 4 for h in STEPS]))]
     with ProcessPoolExecutor() as pool:
-        free = {h: (t, x) for h, _, t, x, _ in pool.map(run, free_jobs)}
-        rubbed = {h: (t, x, f) for h, _, t, x, f in pool.map(run, rub_jobs)}
+        free = {h: (t, x) for h, _, t, x, _ in pool.map(runner, free_jobs)}
+        rubbed = {h: (t, x, f) for h, _, t, x, f in pool.map(runner, rub_jobs)}
 
     t_ref, x_ref = free[STEPS[0] / 32]
     amp = np.max(np.abs(x_ref))
@@ -104,7 +117,8 @@ def main():
     ax[1].set_ylabel("relative difference to step / 4")
     ax[1].legend()
     ax[1].grid(True, which="both", alpha=0.3)
-    fig.suptitle("Integrator convergence (Table 2 case)")
+    fig.suptitle("Integrator convergence (Table 2 case, "
+                 f"{os.path.basename(geometry) if geometry else 'default geometry'})")
     fig.tight_layout()
     fig.savefig(os.path.join(a.out, "convergence.png"), dpi=120)
     return 0 if chosen is not None else 1

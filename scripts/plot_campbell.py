@@ -8,6 +8,9 @@ output, and draws both diagrams side by side in one PNG:
     OUT/campbell_eta-1.7.csv
     OUT/campbell.png
 
+and prints the critical speeds, where a spool's 1x line crosses a lateral mode that its
+unbalance excites (at --rpm-step resolution, interpolated linearly).
+
 The binary is taken from --bin PATH if given, else target/release/dual-rotor
 when it is newer than the sources, else it is run through
 `cargo run --release --bin dual-rotor --`.
@@ -142,6 +145,16 @@ def parse_csv(text: str, source: str) -> list[dict]:
     return rows
 
 
+def line_crossings(rows: list[dict], eta: float) -> list[dict]:
+    """The critical speeds: where the LP line f1 = n/60 crosses a forward lateral mode and the
+    HP line f2 = |eta| n/60 a mode whirling with the HP spin (scripts/paper/common.py, crossings,
+    interpolated linearly between the diagram's speeds)."""
+    sys.path.insert(0, str(ROOT / "scripts" / "paper"))
+    import common
+
+    return common.crossings(rows, eta)
+
+
 def draw_panel(ax, rows: list[dict], eta: float, rpm_to: float, fmax: float) -> None:
     by_mode: dict[int, list[dict]] = defaultdict(list)
     for r in rows:
@@ -232,6 +245,11 @@ def main(argv: list[str] | None = None) -> int:
         path.write_text(text)
         data[eta] = parse_csv(text, str(path))
         print(f"plot_campbell: wrote {path}", file=sys.stderr)
+
+    for eta in ETAS:
+        for c in sorted(line_crossings(data[eta], eta), key=lambda c: c["rpm"]):
+            print(f"eta {eta:+.1f}: {c['line']} x {c['whirl']} lateral mode {c['k']} at "
+                  f"{c['rpm']:.0f} rev/min ({c['frequency_hz']:.1f} Hz)")
 
     fig, axes = plt.subplots(1, 2, figsize=(13, 5.8), sharey=True)
     all_rows = [r for rows in data.values() for r in rows]

@@ -3,7 +3,8 @@
 (`dual-rotor response`, rub row) against the clearance, for co- and counter-rotation.
 
 Where the curve lies above the clearance the linear model predicts contact, so the nonlinear
-model rubs there. Writes rub_window.png and rub_window.csv to --out (default out/).
+model rubs there. Prints each speed range above the clearance with its peak and the amplitude
+at 3000 rev/min; writes rub_window.png and rub_window.csv to --out (default out/).
 """
 import argparse
 import csv
@@ -26,6 +27,42 @@ def rub_amplitude(args):
         if row[0] == "rub":
             return rpm, eta, float(row[3])
     raise RuntimeError("no rub row in the response output")
+
+
+def windows(xs, ys, level):
+    """The speed ranges (first, last, peak speed, peak value) where ys lies above level."""
+    out, cur = [], None
+    for x, y in zip(xs, ys):
+        if y > level:
+            if cur is None:
+                cur = [x, x, x, y]
+            cur[1] = x
+            if y > cur[3]:
+                cur[2], cur[3] = x, y
+        elif cur is not None:
+            out.append(tuple(cur))
+            cur = None
+    if cur is not None:
+        out.append(tuple(cur))
+    return out
+
+
+def report(xs, ys, clearance_um, eta):
+    """Lines of text: each speed range above the clearance with its peak, the amplitude at the
+    Table 2 speed (3000 rev/min) and the resonance peaks that stay below the clearance."""
+    above = windows(xs, ys, clearance_um)
+    n = sum(y > clearance_um for y in ys)
+    lines = [f"eta {eta:+.1f}: linear amplitude above the clearance at {n} of {len(xs)} speeds"
+             + ("" if above else " (never)")]
+    for lo, hi, at, peak in above:
+        lines.append(f"  {lo:.0f}-{hi:.0f} rev/min, peak {peak:.0f} um at {at:.0f} rev/min")
+    if 3000 in xs:
+        lines.append(f"  at 3000 rev/min: {ys[xs.index(3000)]:.0f} um")
+    for i in range(1, len(ys) - 1):
+        if ys[i - 1] < ys[i] >= ys[i + 1] and ys[i] <= clearance_um:
+            lines.append(f"  resonance peak below the clearance: {ys[i]:.0f} um at {xs[i]:.0f} "
+                         "rev/min")
+    return lines
 
 
 def main():
@@ -59,14 +96,11 @@ def main():
         xs = [r for r, e, _ in results if e == eta]
         ys = [v * 1e6 for _, e, v in results if e == eta]
         ax.semilogy(xs, ys, style, label=f"eta = {eta:+.1f}")
-        above = [r for r, y in zip(xs, ys) if y > a.clearance * 1e6]
-        if above:
-            print(f"eta {eta:+.1f}: linear amplitude above the clearance at {len(above)} of {len(xs)} "
-                  f"speeds, {min(above):.0f}-{max(above):.0f} rev/min")
-        else:
-            print(f"eta {eta:+.1f}: linear amplitude never above the clearance")
+        for line in report(xs, ys, a.clearance * 1e6, eta):
+            print(line)
     ax.axhline(a.clearance * 1e6, color="k", ls="--", label=f"clearance c = {a.clearance * 1e6:.0f} um")
     ax.axvline(3000, color="0.5", ls=":", label="Table 2 case, 3000 rev/min")
+    ax.axvline(2300, color="0.5", ls="-.", label="the paper's Figs. 5-7, 2300 rev/min")
     ax.set_xlabel("LP speed (rev/min)")
     ax.set_ylabel("disc 1 whirl relative to casing (um, peak)")
     ax.set_title("Linear unbalance response at the rub plane (Table 2 unbalances)")
