@@ -12,9 +12,10 @@ the case's `settings`, part of its identity.
 
 Default grid, LP 2000, 3000, 4000 rev/min x eta = -1.7, +1.7 x c = 100 um, 8 um on the default
 geometry: 2000 rev/min lies below point B (the LP line's first forward resonance, 2374 rev/min),
-3000 rev/min is the Table 2 case (full annular rub at eta = -1.7) and 4000 rev/min lies between
-the first and the second lateral pair; the 8 um clearance shows how the rub grows as the gap
-closes (see scripts/README.md for what the default grid gives).
+3000 rev/min is the Table 2 case (full annular rub at eta = -1.7) and 4000 rev/min lies just
+below the LP line's crossing of the second forward mode (4068 rev/min; marginal rub at
+eta = -1.7, partial at +1.7); the 8 um clearance shows how the rub grows as the gap closes
+(the README's "Parameter sweeps" says what the default grid gives).
 
 Default time, 2 s simulated with the first 1 s discarded (as scripts/paper/fig4_cascade.py):
 starting from the steady unbalance response only the rub-induced disturbance has to settle, and
