@@ -4,7 +4,8 @@
 //! - `step/in_contact`: one internal step with the rub law, from a state in contact found after
 //!   a warm-up from the steady start, saved and restored before each step outside the timing;
 //! - `one_second/rub`: one second of simulated time with the rub law, as 1000 communication
-//!   steps of 1e-3 s from rest.
+//!   steps of 1e-3 s from rest; `one_second/rub_uncoupled` the same without the unbalance
+//!   coupling (`model.unbalance_coupling` false).
 
 use std::cell::RefCell;
 use std::hint::black_box;
@@ -29,8 +30,13 @@ const CONTACT_SEARCH: f64 = 2.0;
 const CONTACT_STEPS: usize = 3;
 
 fn simulation(rub: bool, steady: bool) -> Simulation {
+    simulation_with(rub, steady, true)
+}
+
+fn simulation_with(rub: bool, steady: bool, coupled: bool) -> Simulation {
     let mut config = SimConfig::new(Geometry::default_model());
     config.rub_enabled = rub;
+    config.unbalance_coupling = coupled;
     config.start_steady = steady;
     let inputs = InputValues::from_geometry(&config.geometry, [LP_SPEED, ETA * LP_SPEED]);
     Simulation::new(config, 0.0, inputs).expect("Table 2 case builds")
@@ -122,19 +128,22 @@ fn one_second(c: &mut Criterion) {
         .sampling_mode(SamplingMode::Flat)
         .sample_size(10)
         .measurement_time(Duration::from_secs(10));
-    group.bench_function("rub", |b| {
-        b.iter_batched(
-            || simulation(true, false),
-            |mut sim| {
-                for _ in 0..comm_points {
-                    sim.advance(COMM_STEP).expect("communication step");
-                }
-                // Returned, so that dropping it is not timed.
-                sim
-            },
-            BatchSize::PerIteration,
-        )
-    });
+    // With the unbalance coupling (the default) and without it, in one run.
+    for (name, coupled) in [("rub", true), ("rub_uncoupled", false)] {
+        group.bench_function(name, |b| {
+            b.iter_batched(
+                || simulation_with(true, false, coupled),
+                |mut sim| {
+                    for _ in 0..comm_points {
+                        sim.advance(COMM_STEP).expect("communication step");
+                    }
+                    // Returned, so that dropping it is not timed.
+                    sim
+                },
+                BatchSize::PerIteration,
+            )
+        });
+    }
     group.finish();
 }
 

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="DualRotorCasing" guid="{68bed952-caa7-005d-3551-a50dbd4dd91b}" description="Rub-impact dynamics of a dual-rotor aero-engine (LP and HP Timoshenko-beam rotors on bearings) with its casing: spool speeds and disc unbalances in; node, disc, bearing and rub responses out" generationTool="DualRotorCasing build.rs" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="DualRotorCasing" guid="{b6a78d15-3679-8dc0-002d-38d78f5cd337}" description="Rub-impact dynamics of a dual-rotor aero-engine (LP and HP Timoshenko-beam rotors on bearings) with its casing: spool speeds and disc unbalances in; node, disc, bearing and rub responses out" generationTool="DualRotorCasing build.rs" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="DualRotorCasing" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -797,7 +797,7 @@
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- Index 181 -->
-    <ScalarVariable name="disc[1].unbalance_torque" valueReference="4015" description="unbalance torque on disc 1 about +z, U (x&apos;&apos; sin psi - y&apos;&apos; cos psi) (0 without model.unbalance_coupling)" causality="output" variability="continuous">
+    <ScalarVariable name="disc[1].unbalance_torque" valueReference="4015" description="unbalance torque on disc 1 about +z, T_z = U x&apos;&apos; sin psi - U y&apos;&apos; cos psi; 0 without model.unbalance_coupling" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 182 -->
@@ -813,7 +813,7 @@
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- Index 185 -->
-    <ScalarVariable name="disc[2].unbalance_torque" valueReference="4025" description="unbalance torque on disc 2 about +z, U (x&apos;&apos; sin psi - y&apos;&apos; cos psi) (0 without model.unbalance_coupling)" causality="output" variability="continuous">
+    <ScalarVariable name="disc[2].unbalance_torque" valueReference="4025" description="unbalance torque on disc 2 about +z, T_z = U x&apos;&apos; sin psi - U y&apos;&apos; cos psi; 0 without model.unbalance_coupling" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 186 -->
@@ -829,7 +829,7 @@
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- Index 189 -->
-    <ScalarVariable name="disc[3].unbalance_torque" valueReference="4035" description="unbalance torque on disc 3 about +z, U (x&apos;&apos; sin psi - y&apos;&apos; cos psi) (0 without model.unbalance_coupling)" causality="output" variability="continuous">
+    <ScalarVariable name="disc[3].unbalance_torque" valueReference="4035" description="unbalance torque on disc 3 about +z, T_z = U x&apos;&apos; sin psi - U y&apos;&apos; cos psi; 0 without model.unbalance_coupling" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 190 -->
@@ -845,7 +845,7 @@
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- Index 193 -->
-    <ScalarVariable name="disc[4].unbalance_torque" valueReference="4045" description="unbalance torque on disc 4 about +z, U (x&apos;&apos; sin psi - y&apos;&apos; cos psi) (0 without model.unbalance_coupling)" causality="output" variability="continuous">
+    <ScalarVariable name="disc[4].unbalance_torque" valueReference="4045" description="unbalance torque on disc 4 about +z, T_z = U x&apos;&apos; sin psi - U y&apos;&apos; cos psi; 0 without model.unbalance_coupling" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 194 -->

@@ -456,7 +456,7 @@ pub fn table(g: &Geometry, sizes: &Sizes) -> Vec<VarSpec> {
             Some("N.m"),
             None,
             format!(
-                "unbalance torque on disc {} about +z, U (x'' sin psi - y'' cos psi) (0 without model.unbalance_coupling)",
+                "unbalance torque on disc {} about +z, T_z = U x'' sin psi - U y'' cos psi; 0 without model.unbalance_coupling",
                 k + 1
             ),
         );
