@@ -173,7 +173,7 @@ def test_steady_unbalance_response_matches_frequency_domain(fmu, rpm):
 
 def test_undamped_free_vibration_conserves_energy(fmu):
     # No damping anywhere, rub off: spin up briefly to excite the rotor, then stop both spools
-    # (no gyroscopics, no forcing). Newmark's average acceleration conserves the energy of an
+    # and remove the unbalances (no gyroscopics, no forcing). Newmark's average acceleration conserves the energy of an
     # undamped linear system exactly (Hughes 2000, 9.3), so the vibration energy must stay
     # constant to rounding.
     s, vr, unzipdir = _slave(fmu, "energy")
@@ -190,7 +190,10 @@ def test_undamped_free_vibration_conserves_energy(fmu):
         for _ in range(20):
             s.doStep(t, h)
             t += h
-        s.setReal([vr["lp.speed"], vr["hp.speed"]], [0.0, 0.0])
+        # The unbalances go too: with the coupling on, an unbalance on a twisting disc exerts
+        # forces even at rest (the system would no longer be linear).
+        ub = [vr[f"disc[{k}].unbalance"] for k in range(1, 5)]
+        s.setReal([vr["lp.speed"], vr["hp.speed"]] + ub, [0.0] * 6)
         energies = []
         for _ in range(500):
             s.doStep(t, h)
