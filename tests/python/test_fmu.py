@@ -173,9 +173,9 @@ def test_steady_unbalance_response_matches_frequency_domain(fmu, rpm):
 
 def test_undamped_free_vibration_conserves_energy(fmu):
     # No damping anywhere, rub off: spin up briefly to excite the rotor, then stop both spools
-    # and remove the unbalances (no gyroscopics, no forcing). Newmark's average acceleration conserves the energy of an
-    # undamped linear system exactly (Hughes 2000, 9.3), so the vibration energy must stay
-    # constant to rounding.
+    # and remove the unbalances (no gyroscopics, no forcing). Newmark's average acceleration
+    # conserves the energy of an undamped linear system exactly (Hughes 2000, 9.3), so the
+    # vibration energy must stay constant to rounding.
     s, vr, unzipdir = _slave(fmu, "energy")
     try:
         s.instantiate()
