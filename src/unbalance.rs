@@ -48,6 +48,24 @@ pub struct DiscUnbalance {
     pub amount: f64,
 }
 
+/// A spool's angle phi (rad), speed (rad/s) and acceleration (rad/s^2).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct SpoolMotion {
+    pub phi: f64,
+    pub omega: f64,
+    pub accel: f64,
+}
+
+/// Spool `i`'s motion at the end of the step (at rest for a spool the context does not have).
+fn spool(ctx: &ElementContext, i: usize) -> SpoolMotion {
+    let at = |v: &[f64; 2]| v.get(i).copied().unwrap_or(0.0);
+    SpoolMotion {
+        phi: at(&ctx.phi),
+        omega: at(&ctx.omega),
+        accel: at(&ctx.accel),
+    }
+}
+
 /// The forces and tangents of one disc's unbalance at `psi = phi + theta + beta`, for
 /// `q = [x, y, theta]` and its rates, the spool speed `omega` and acceleration `accel`. Tangent
 /// blocks are 3 x 3, column-major; each output is overwritten.
@@ -60,16 +78,15 @@ pub struct DiscResponse {
 }
 
 impl DiscUnbalance {
-    /// The law at the disc's motion, the spool angle `phi`, speed and acceleration.
+    /// The law at the disc's motion and its spool's.
     pub fn evaluate(
         &self,
         q: [f64; 3],
         qd: [f64; 3],
         qdd: [f64; 3],
-        phi: f64,
-        omega: f64,
-        accel: f64,
+        spool: SpoolMotion,
     ) -> DiscResponse {
+        let SpoolMotion { phi, omega, accel } = spool;
         let u = self.amount;
         let (s, c) = (phi + q[2] + self.phase).sin_cos();
         let w = omega + qd[2];
@@ -151,14 +168,7 @@ impl UnbalanceElement {
         };
         for (k, d) in self.discs.iter().enumerate() {
             let f = d
-                .evaluate(
-                    pick(u, k),
-                    pick(v, k),
-                    pick(a, k),
-                    ctx.phi[d.spool],
-                    ctx.omega[d.spool],
-                    ctx.accel[d.spool],
-                )
+                .evaluate(pick(u, k), pick(v, k), pick(a, k), spool(ctx, d.spool))
                 .force;
             for (o, f) in out.iter_mut().skip(3 * k).zip(f) {
                 *o = f;
@@ -201,9 +211,7 @@ impl NonlinearElement for UnbalanceElement {
                 three(x.q, k),
                 three(x.qd, k),
                 three(x.qdd, k),
-                ctx.phi[d.spool],
-                ctx.omega[d.spool],
-                ctx.accel[d.spool],
+                spool(ctx, d.spool),
             );
             for i in 0..3 {
                 if let Some(f) = out.force.get_mut(3 * k + i) {
@@ -249,7 +257,8 @@ mod tests {
         let qd = [0.02, 0.01, 0.7];
         let qdd = [35.0, -12.0, 90.0];
         let (phi, omega, accel) = (1.3, -534.0, 25.0);
-        let r = d.evaluate(q, qd, qdd, phi, omega, accel);
+        let sp = SpoolMotion { phi, omega, accel };
+        let r = d.evaluate(q, qd, qdd, sp);
         for (which, scale) in [(0, 1e-3), (1, 1e-1), (2, 1e2)] {
             for j in 0..3 {
                 let h = scale * 1e-6;
@@ -260,7 +269,7 @@ mod tests {
                         1 => b[j] += sign * h,
                         _ => c[j] += sign * h,
                     }
-                    d.evaluate(a, b, c, phi, omega, accel).force
+                    d.evaluate(a, b, c, sp).force
                 };
                 let (fp, fm) = (shifted(1.0), shifted(-1.0));
                 let tangent = match which {
@@ -300,7 +309,9 @@ mod tests {
                 -omega * omega * r * wt.sin(),
                 0.0,
             ];
-            let g = d.evaluate([0.0; 3], [0.0; 3], qdd, phi, omega, accel).force;
+            let g = d
+                .evaluate([0.0; 3], [0.0; 3], qdd, SpoolMotion { phi, omega, accel })
+                .force;
             let (s, c) = phi.sin_cos();
             let want_x = 2e-4 * (omega * omega * c + accel * s);
             let want_y = 2e-4 * (omega * omega * s - accel * c);
@@ -354,9 +365,11 @@ mod tests {
             [1e-5, 2e-5, 1e-3],
             [0.01, 0.0, 0.5],
             [10.0, -5.0, 30.0],
-            2.0,
-            -500.0,
-            1.0,
+            SpoolMotion {
+                phi: 2.0,
+                omega: -500.0,
+                accel: 1.0,
+            },
         );
         assert_eq!(&f[..3], &[0.0; 3]);
         assert_eq!(&f[3..], &want.force);
