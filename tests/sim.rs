@@ -81,3 +81,33 @@ fn message_times_hide_binary_rounding() {
     assert_eq!(time(1e-12), "1e-12");
     assert_eq!(time(2.5e9), "2.5e9");
 }
+
+/// A snapshot restored into a simulation built at other speeds (within the refactorisation
+/// threshold, so that its cached effective matrix would otherwise stand) continues bit for bit:
+/// the snapshot carries which speeds the cached factorisations were made for.
+#[test]
+fn a_restored_snapshot_continues_bit_for_bit_whatever_the_cache_held() {
+    let g = Geometry::default_model();
+    let w = 3000.0 * std::f64::consts::PI / 30.0;
+    let build = |lp: f64| {
+        let mut cfg = SimConfig::new(g.clone());
+        cfg.start_steady = true;
+        Simulation::new(cfg, 0.0, InputValues::from_geometry(&g, [lp, -1.7 * lp])).unwrap()
+    };
+    let trace = |s: &mut Simulation| {
+        let mut out = Vec::new();
+        for _ in 0..50 {
+            s.advance(1e-3).unwrap();
+            out.push(s.node_value(Structure::Lp, 0, Dof::Ux, 0).to_bits());
+            out.push(s.node_value(Structure::Hp, 0, Dof::Rz, 0).to_bits());
+        }
+        out
+    };
+    let mut a = build(w);
+    a.advance(0.1).unwrap();
+    let saved = a.snapshot();
+    let want = trace(&mut a);
+    let mut b = build(1.01 * w);
+    b.restore(&saved).unwrap();
+    assert_eq!(trace(&mut b), want);
+}

@@ -24,8 +24,9 @@ use crate::vars::params::Values;
 use crate::vars::{GUID, MODEL_IDENTIFIER, Value};
 
 const MAGIC: &[u8; 8] = b"DRCSTATE";
-/// 2: each piece of state once (version 1 held every value and the simulation's copy).
-const VERSION: u32 = 2;
+/// 3: the simulation's snapshot ends with its cached factorisations' keys (version 2 did not
+/// have them; version 1 held every value and the simulation's copy).
+const VERSION: u32 = 3;
 /// Upper bound on any count in the bytes, against absurd allocations from garbage.
 const MAX_COUNT: u32 = 1 << 20;
 

@@ -51,6 +51,9 @@ pub use error::{SimError, time};
 pub use inputs::{InputValues, RubSettings};
 pub use limits::{MAX_RUB_STIFFNESS, MAX_SPEED, MIN_STEP};
 
+/// Numbers after the state proper in a snapshot: the two cached factorisations' step sizes and
+/// speeds, and the slot refactorised next.
+const CACHE_KEYS: usize = 7;
 /// Most fixed-point passes of a restart with the coupling.
 const RESTART_PASSES: usize = 20;
 
@@ -653,16 +656,46 @@ impl Simulation {
 
     /// Everything needed to continue exactly, as numbers ([`snapshot`]): time, spool angles
     /// and speeds, u, v, a, loads, the inputs with their rates, the rub settings and the
-    /// pending-restart flag.
+    /// pending-restart flag; then what the two cached factorisations were made for and the
+    /// slot refactorised next ([`CACHE_KEYS`] numbers), which decide the effective matrix of
+    /// the next steps.
     pub fn snapshot(&self) -> Vec<f64> {
-        snapshot::snapshot(&self.state, &self.inputs, &self.rub, self.inputs_changed)
+        let mut x = snapshot::snapshot(&self.state, &self.inputs, &self.rub, self.inputs_changed);
+        let (keys, lru) = self.integrator.cache_keys();
+        for (h, [lp, hp]) in keys {
+            x.extend([h, lp, hp]);
+        }
+        x.push(lru as f64);
+        x
     }
 
     /// Restore [`Self::snapshot`] output after validating it (nothing changes if it is
-    /// refused); the rub state is re-evaluated from it.
+    /// refused; a factorisation that fails leaves only the cache changed); the cached
+    /// factorisations are made for the saved keys (refactorised where they differ) and the rub
+    /// state is re-evaluated.
     pub fn restore(&mut self, x: &[f64]) -> Result<(), SimError> {
         let dims = (self.model.n(), self.b.ncols(), self.model.discs.len());
+        let Some(split) = x.len().checked_sub(CACHE_KEYS) else {
+            return Err(SimError::BadState(format!("{} numbers, too few", x.len())));
+        };
+        let (x, tail) = x.split_at(split);
         let r = snapshot::restore(x, dims, self.rub.law.disc_radius, self.rub_dofs.is_some())?;
+        let key = |i: usize| (tail[3 * i], [tail[3 * i + 1], tail[3 * i + 2]]);
+        let keys = [key(0), key(1)];
+        let lru = tail[6];
+        let good = |(h, w): (f64, [f64; 2])| {
+            h.is_finite() && h > 0.0 && w.iter().all(|v| v.is_finite() && v.abs() <= MAX_SPEED)
+        };
+        if !(keys.into_iter().all(good) && (lru == 0.0 || lru == 1.0)) {
+            return Err(SimError::BadState(format!(
+                "the factorisation keys {tail:?} are not step sizes > 0, speeds within \
+                 {MAX_SPEED} rad/s and a slot 0 or 1"
+            )));
+        }
+        // The effective matrices the saved run was using, so that it continues bit for bit.
+        self.integrator
+            .set_cache_keys(&linear_system(&self.model, &self.b), keys, lru as usize)
+            .map_err(|e| step_error(&self.model, &self.rub, e, r.state.t))?;
         self.state = r.state;
         self.inputs = r.inputs;
         self.rub = r.rub;

@@ -135,6 +135,41 @@ impl Integrator {
         })
     }
 
+    /// What the cached factorisations were made for, `(h, [LP, HP] speeds)` per slot, and the
+    /// slot refactorised next: the hidden part of the state that decides which effective matrix
+    /// a step uses (within the refactorisation threshold a cached one stands, with the lagged
+    /// gyroscopic correction), so that a restored state can continue bit for bit. A slot left
+    /// unusable by a failed refactorisation reports the other slot's key.
+    pub fn cache_keys(&self) -> ([(f64, [f64; 2]); 2], usize) {
+        let key = |f: &Factorization| (f.h(), f.speeds());
+        let usable = |f: &Factorization| f.h().is_finite();
+        let (a, b) = (&self.cache[0], &self.cache[1]);
+        let keys = match (usable(a), usable(b)) {
+            (true, true) | (false, false) => [key(a), key(b)],
+            (true, false) => [key(a), key(a)],
+            (false, true) => [key(b), key(b)],
+        };
+        (keys, self.lru)
+    }
+
+    /// Make the cache hold factorisations for these keys, slot by slot (a slot that already
+    /// matches is kept), and `lru` the slot refactorised next.
+    pub fn set_cache_keys(
+        &mut self,
+        sys: &LinearSystem<'_>,
+        keys: [(f64, [f64; 2]); 2],
+        lru: usize,
+    ) -> Result<(), StepError> {
+        for (f, (h, omega)) in self.cache.iter_mut().zip(keys) {
+            if !f.matches(h, omega) {
+                f.refactor(sys, self.settings.hht, h, omega)
+                    .map_err(StepError::Factor)?;
+            }
+        }
+        self.lru = lru.min(1);
+        Ok(())
+    }
+
     /// The load amplitudes at the end of the next step, for the caller to fill: the external
     /// loads, zero in the elements' columns.
     pub fn next_loads(&mut self) -> &mut Mat<f64> {
