@@ -86,7 +86,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
             Some(u) if u.is_empty() => Resources::None,
             Some(u) => match uri::resource_dir(&u) {
                 Ok(dir) => Resources::Dir(dir),
-                Err(e) => Resources::Unusable(e),
+                Err(e) => Resources::Unusable(e.to_string()),
             },
         };
         if let Resources::Unusable(e) = &resources {
