@@ -1,10 +1,11 @@
 //! `pack-fmu`: packs the FMI 2.0 Co-Simulation FMU `DualRotorCasing.fmu`.
 //!
 //! ```text
-//! pack-fmu --lib PATH_TO_SO --out PATH.fmu
+//! pack-fmu --lib PATH_TO_SO [--win64 PATH_TO_DLL] --out PATH.fmu
 //! ```
 //! The archive holds `modelDescription.xml` (rendered by `build.rs` from the variable table),
-//! `binaries/linux64/DualRotorCasing.so` (the given shared library), the default geometry under
+//! `binaries/linux64/DualRotorCasing.so` (the given shared library), with `--win64`
+//! `binaries/win64/DualRotorCasing.dll` (the given Windows DLL), the default geometry under
 //! `resources/` and a short `documentation/index.html`. Deflate, forward slashes, fixed
 //! timestamps, so the same inputs give the same bytes. Errors: one line on stderr, exit 2.
 
@@ -18,7 +19,7 @@ use dual_rotor_casing::vars::{GUID, MODEL_DESCRIPTION, MODEL_IDENTIFIER};
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, DateTime, ZipWriter};
 
-const USAGE: &str = "usage: pack-fmu --lib PATH_TO_SO --out PATH.fmu";
+const USAGE: &str = "usage: pack-fmu --lib PATH_TO_SO [--win64 PATH_TO_DLL] --out PATH.fmu";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -36,12 +37,23 @@ fn main() -> ExitCode {
 }
 
 fn run(args: &[String]) -> Result<(), String> {
-    let (lib, out) = parse_args(args)?;
+    let Args { lib, win64, out } = parse_args(args)?;
     let so = std::fs::read(&lib).map_err(|e| format!("cannot read {}: {e}", lib.display()))?;
     if !so.starts_with(b"\x7fELF") {
         return Err(format!("{} is not an ELF shared library", lib.display()));
     }
-    let bytes = pack(&so).map_err(|e| format!("cannot build the archive: {e}"))?;
+    let dll = match &win64 {
+        None => None,
+        Some(p) => {
+            let b = std::fs::read(p).map_err(|e| format!("cannot read {}: {e}", p.display()))?;
+            // A PE image starts with the DOS header's "MZ".
+            if !b.starts_with(b"MZ") {
+                return Err(format!("{} is not a Windows DLL", p.display()));
+            }
+            Some(b)
+        }
+    };
+    let bytes = pack(&so, dll.as_deref()).map_err(|e| format!("cannot build the archive: {e}"))?;
     if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
         std::fs::create_dir_all(dir)
             .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
@@ -53,12 +65,20 @@ fn run(args: &[String]) -> Result<(), String> {
     Ok(())
 }
 
-fn parse_args(args: &[String]) -> Result<(PathBuf, PathBuf), String> {
-    let (mut lib, mut out) = (None, None);
+/// The command line: the libraries to pack and the archive to write.
+struct Args {
+    lib: PathBuf,
+    win64: Option<PathBuf>,
+    out: PathBuf,
+}
+
+fn parse_args(args: &[String]) -> Result<Args, String> {
+    let (mut lib, mut win64, mut out) = (None, None, None);
     let mut it = args.iter();
     while let Some(a) = it.next() {
         let slot = match a.as_str() {
             "--lib" => &mut lib,
+            "--win64" => &mut win64,
             "--out" => &mut out,
             _ => return Err(format!("unknown argument `{a}` ({USAGE})")),
         };
@@ -68,12 +88,12 @@ fn parse_args(args: &[String]) -> Result<(PathBuf, PathBuf), String> {
         }
     }
     match (lib, out) {
-        (Some(l), Some(o)) => Ok((l, o)),
+        (Some(lib), Some(out)) => Ok(Args { lib, win64, out }),
         _ => Err(format!("--lib and --out are required ({USAGE})")),
     }
 }
 
-fn pack(so: &[u8]) -> zip::result::ZipResult<Vec<u8>> {
+fn pack(so: &[u8], dll: Option<&[u8]>) -> zip::result::ZipResult<Vec<u8>> {
     let mut zip = ZipWriter::new(std::io::Cursor::new(Vec::new()));
     let file = SimpleFileOptions::default()
         .compression_method(CompressionMethod::Deflated)
@@ -95,7 +115,9 @@ fn pack(so: &[u8]) -> zip::result::ZipResult<Vec<u8>> {
         ),
         ("documentation/index.html", doc.as_bytes(), 0o644),
     ];
-    for (name, data, mode) in entries {
+    let dll_name = format!("binaries/win64/{MODEL_IDENTIFIER}.dll");
+    let dll_entry = dll.map(|d| (dll_name.as_str(), d, 0o755));
+    for (name, data, mode) in entries.into_iter().chain(dll_entry) {
         zip.start_file(name, file.unix_permissions(mode))?;
         zip.write_all(data)?;
     }

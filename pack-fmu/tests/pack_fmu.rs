@@ -106,3 +106,55 @@ fn errors_are_one_line_and_exit_2() {
     assert!(!out.exists());
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn win64_dll_beside_linux64() {
+    let lib = std::env::current_exe().unwrap();
+    let dir = tmp_dir("win64");
+    // Any file that starts like a PE image stands in for the DLL: the packer copies it unchanged.
+    let dll = dir.join("dual_rotor_casing.dll");
+    std::fs::write(&dll, b"MZ\x90\x00 a stand-in for the DLL").unwrap();
+    let out = dir.join("DualRotorCasing.fmu");
+    let st = Command::new(PACK)
+        .arg("--lib")
+        .arg(&lib)
+        .arg("--win64")
+        .arg(&dll)
+        .arg("--out")
+        .arg(&out)
+        .status()
+        .unwrap();
+    assert!(st.success());
+    let mut zip = zip::ZipArchive::new(std::fs::File::open(&out).unwrap()).unwrap();
+    let names: Vec<String> = zip.file_names().map(|n| n.unwrap().into_owned()).collect();
+    assert!(
+        names
+            .iter()
+            .any(|n| n == "binaries/linux64/DualRotorCasing.so")
+    );
+    let mut f = zip.by_name("binaries/win64/DualRotorCasing.dll").unwrap();
+    let mut b = Vec::new();
+    f.read_to_end(&mut b).unwrap();
+    assert_eq!(b, std::fs::read(&dll).unwrap());
+    drop(f);
+
+    // A file that is no PE image is refused, in one line, and nothing is written.
+    let not_dll = dir.join("not-a-dll.dll");
+    std::fs::write(&not_dll, b"\x7fELF").unwrap();
+    let out2 = dir.join("y.fmu");
+    let o = Command::new(PACK)
+        .arg("--lib")
+        .arg(&lib)
+        .arg("--win64")
+        .arg(&not_dll)
+        .arg("--out")
+        .arg(&out2)
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    let err = String::from_utf8(o.stderr).unwrap();
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(err.contains("not a Windows DLL"), "{err}");
+    assert!(!out2.exists());
+    std::fs::remove_dir_all(&dir).unwrap();
+}
