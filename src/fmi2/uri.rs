@@ -9,8 +9,11 @@
 //! | `file:///tmp/a%20b/resources/`        | `/tmp/a b/resources/`| error: no drive letter    |
 //! | `file:///C:/Users/a%20b/resources/`   | `/C:/Users/a b/...`  | `C:\Users\a b\resources\` |
 //! | `file:/C:/x`, `file://localhost/C:/x` | `/C:/x`              | `C:\x`                    |
-//! | `file://C:/x` (drive as host), `C|`   | error                | `C:\x`                    |
-//! | `file://server/share/x`, `file:////server/share/x` | error (remote host) | `\\server\share\x` |
+//! | `file://C:/x` (drive as host)         | error                | `C:\x`                    |
+//! | `file://server/share/x`               | error: remote host   | `\\server\share\x`       |
+//! | `file:////server/share/x`             | `//server/share/x`   | `\\server\share\x`       |
+//!
+//! On Windows the old spelling of a drive with a bar (`/C` then `|`) is read as `C:` too.
 
 use std::fmt;
 use std::path::PathBuf;
