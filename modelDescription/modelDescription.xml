@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="DualRotorCasing" guid="{b6a78d15-3679-8dc0-002d-38d78f5cd337}" description="Rub-impact dynamics of a dual-rotor aero-engine (LP and HP Timoshenko-beam rotors on bearings) with its casing: spool speeds and disc unbalances in; node, disc, bearing and rub responses out" generationTool="DualRotorCasing build.rs" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="DualRotorCasing" guid="{ddf109e5-5622-6952-3277-509b3aa53a0a}" description="Rub-impact dynamics of a dual-rotor aero-engine (LP and HP Timoshenko-beam rotors on bearings) with its casing: spool speeds and disc unbalances in; node, disc, bearing and rub responses out" generationTool="DualRotorCasing build.rs" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="DualRotorCasing" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -78,11 +78,11 @@
   <ModelVariables>
     <!-- Index 1 -->
     <ScalarVariable name="lp.speed" valueReference="1" description="LP spool speed about +z, &gt;= 0 (the LP spin defines +z)" causality="input" variability="continuous">
-      <Real unit="rad/s" displayUnit="rpm" min="0.0" max="10000.0" start="0.0"/>
+      <Real unit="rad/s" displayUnit="rpm" min="0.0" max="10000.0" start="314.1592653589793"/>
     </ScalarVariable>
     <!-- Index 2 -->
     <ScalarVariable name="hp.speed" valueReference="2" description="HP spool speed about +z (negative: counter-rotation)" causality="input" variability="continuous">
-      <Real unit="rad/s" displayUnit="rpm" min="-10000.0" max="10000.0" start="0.0"/>
+      <Real unit="rad/s" displayUnit="rpm" min="-10000.0" max="10000.0" start="-534.0707511102648"/>
     </ScalarVariable>
     <!-- Index 3 -->
     <ScalarVariable name="disc[1].unbalance" valueReference="11" description="unbalance m e of disc 1 (disc1 LP compressor)" causality="input" variability="continuous">

@@ -30,13 +30,14 @@ use super::{
 use crate::vars::{self, Causality, GUID, Type};
 
 /// 3000 rev/min in rad/s: the LP speed of the paper's Table 2 case.
-pub const W3000: f64 = 3000.0 * std::f64::consts::PI / 30.0;
+pub const W3000: f64 = vars::spec::TABLE2_LP_SPEED;
 
 /// The speed ratio HP / LP of the Table 2 case (counter-rotation).
-pub const TABLE2_ETA: f64 = -1.7;
+pub const TABLE2_ETA: f64 = vars::spec::TABLE2_SPEED_RATIO;
 
-/// The spool speeds of the Table 2 case, rad/s: [`lp.speed`, `hp.speed`].
-pub const TABLE2_SPEEDS: [f64; 2] = [W3000, TABLE2_ETA * W3000];
+/// The spool speeds of the Table 2 case, rad/s: [`lp.speed`, `hp.speed`], also the inputs'
+/// start values.
+pub const TABLE2_SPEEDS: [f64; 2] = vars::spec::START_SPEEDS;
 
 /// One message received through the logger callback.
 #[derive(Debug, Clone, PartialEq)]

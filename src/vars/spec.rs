@@ -270,5 +270,17 @@ pub const LOG_CATEGORIES: &[(&str, &str)] = &[
     ("logAll", "every category"),
 ];
 
-/// The default experiment's stop time (s); its step is [`super::limits::DEFAULT_STEP`].
+/// The default experiment's stop time (s); its step is [`super::limits::DEFAULT_STEP`]. From rest
+/// at the start speeds ([`START_SPEEDS`]) the default geometry first touches the casing at about
+/// 0.025 s and settles into full annular rub (contact in every step) by about 0.4 s.
 pub const DEFAULT_STOP_TIME: f64 = 1.0;
+
+/// The paper's Table 2 case: the LP spool at 3000 rev/min, in rad/s.
+pub const TABLE2_LP_SPEED: f64 = 3000.0 * std::f64::consts::PI / 30.0;
+
+/// The paper's Table 2 speed ratio eta = HP speed / LP speed (counter-rotation).
+pub const TABLE2_SPEED_RATIO: f64 = -1.7;
+
+/// The inputs' start values (rad/s), [LP, HP]: the Table 2 case, so that a simulation with the
+/// defaults shows the paper's rub.
+pub const START_SPEEDS: [f64; 2] = [TABLE2_LP_SPEED, TABLE2_SPEED_RATIO * TABLE2_LP_SPEED];

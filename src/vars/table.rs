@@ -19,7 +19,7 @@ use super::vr::value_reference;
 pub use super::spec::{
     Axis, BEARINGS, CASING_NODES, Causality, Comp, DEFAULT_STOP_TIME, DISCS, ENUMERATIONS, Fixed,
     HP_NODES, INTERFACE, Input, LOG_CATEGORIES, LP_NODES, MODEL_IDENTIFIER, Output, Part, Rotor,
-    Sizes, Tunable, Type, UNITS, UnitDef, Var, VarSpec, Variability,
+    START_SPEEDS, Sizes, Tunable, Type, UNITS, UnitDef, Var, VarSpec, Variability,
 };
 
 struct Builder {
@@ -122,14 +122,16 @@ pub fn table(g: &Geometry, sizes: &Sizes) -> Vec<VarSpec> {
     let r = |f: fn(&super::geometry::RubSpec) -> f64, default: f64| rub.map_or(default, f);
 
     // Inputs.
-    for (rotor, name, what) in [
+    for (rotor, start, name, what) in [
         (
             Rotor::Lp,
+            START_SPEEDS[0],
             "lp.speed",
             "LP spool speed about +z, >= 0 (the LP spin defines +z)",
         ),
         (
             Rotor::Hp,
+            START_SPEEDS[1],
             "hp.speed",
             "HP spool speed about +z (negative: counter-rotation)",
         ),
@@ -140,7 +142,7 @@ pub fn table(g: &Geometry, sizes: &Sizes) -> Vec<VarSpec> {
             Type::Real,
             Causality::Input,
             Variability::Continuous,
-            Some(Value::Real(0.0)),
+            Some(Value::Real(start)),
             Some("rad/s"),
             Some("rpm"),
             what.to_string(),
