@@ -5,7 +5,9 @@
 //! ```
 //! The archive holds `modelDescription.xml` (rendered by `build.rs` from the variable table),
 //! `binaries/linux64/DualRotorCasing.so` (the given shared library), the default geometry under
-//! `resources/` and a short `documentation/index.html`. Deflate, forward slashes, fixed
+//! `resources/`, a short `documentation/index.html` and, under `extra/cross-check/`, the FMI
+//! cross-check files of the Table 2 case (`data/cross-check/`, written by
+//! `scripts/cross_check.py`). Deflate, forward slashes, fixed
 //! timestamps, so the same inputs give the same bytes. Errors: one line on stderr, exit 2.
 
 use std::io::Write;
@@ -13,10 +15,32 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use dual_rotor_casing::model::geometry::{DEFAULT_GEOMETRY_JSON, ENGINE_SCALE_GEOMETRY_JSON};
+use dual_rotor_casing::vars::limits::DEFAULT_STEP;
+use dual_rotor_casing::vars::spec::{DEFAULT_STOP_TIME, START_SPEEDS};
 use dual_rotor_casing::vars::table::{Causality, Type, VarSpec};
 use dual_rotor_casing::vars::{GUID, MODEL_DESCRIPTION, MODEL_IDENTIFIER};
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, DateTime, ZipWriter};
+
+/// The FMI cross-check files of the Table 2 case, packed as `extra/cross-check/<name>`.
+const CROSS_CHECK: [(&str, &[u8]); 4] = [
+    (
+        "DualRotorCasing_in.csv",
+        include_bytes!("../../data/cross-check/DualRotorCasing_in.csv"),
+    ),
+    (
+        "DualRotorCasing_ref.csv",
+        include_bytes!("../../data/cross-check/DualRotorCasing_ref.csv"),
+    ),
+    (
+        "DualRotorCasing_ref.opt",
+        include_bytes!("../../data/cross-check/DualRotorCasing_ref.opt"),
+    ),
+    (
+        "DualRotorCasing_cc.opt",
+        include_bytes!("../../data/cross-check/DualRotorCasing_cc.opt"),
+    ),
+];
 
 const USAGE: &str = "usage: pack-fmu --lib PATH_TO_SO --out PATH.fmu";
 
@@ -99,6 +123,13 @@ fn pack(so: &[u8]) -> zip::result::ZipResult<Vec<u8>> {
         zip.start_file(name, file.unix_permissions(mode))?;
         zip.write_all(data)?;
     }
+    for (name, data) in CROSS_CHECK {
+        zip.start_file(
+            format!("extra/cross-check/{name}"),
+            file.unix_permissions(0o644),
+        )?;
+        zip.write_all(data)?;
+    }
     Ok(zip.finish()?.into_inner())
 }
 
@@ -179,6 +210,19 @@ geometry, <code>resources/engine-scale-geometry.json</code>: plausible engine-sc
 for system-level engine models; it matches Table 1 too but rubs only near 3000 rev/min. Set
 <code>model.geometry</code> to an absolute path to use another file (its node and disc counts must match
 the interface). Units are SI.</p>
+<h2>A first simulation</h2>
+<p>The inputs start at the paper's Table 2 case: <code>lp.speed</code> = {lp:.4} rad/s (3000 rev/min)
+and <code>hp.speed</code> = {hp:.4} rad/s (-1.7 times the LP speed, counter-rotating). Simulating with
+every default and no input, the DefaultExperiment ({stop} s from rest, communication step {step} s)
+shows the rub: disc 1 first touches the casing at about 0.025 s, and after a transient of about
+0.4 s it stays in full annular rub (<code>rub.contact</code> true at every step). A master that
+sets the speeds (and the other inputs) is unaffected by these start values.</p>
+<h2>Cross-check files</h2>
+<p><code>extra/cross-check/</code> holds the Table 2 case in the layout of the FMI cross-check
+rules, so that any importer can compare its results with ours: <code>DualRotorCasing_in.csv</code>
+(the inputs), <code>DualRotorCasing_ref.csv</code> (the reference outputs, simulated through this
+archive with FMPy) and the options <code>DualRotorCasing_ref.opt</code> (with a copy named
+<code>DualRotorCasing_cc.opt</code>): StartTime, StopTime, StepSize, RelTol.</p>
 <h2>Inputs</h2>
 <table>
 <tr><th>name</th><th>type</th><th>unit</th><th>description</th></tr>
@@ -201,6 +245,10 @@ The others:</p>
 </html>
 "#,
         guid = esc(GUID),
+        lp = START_SPEEDS[0],
+        hp = START_SPEEDS[1],
+        stop = DEFAULT_STOP_TIME,
+        step = DEFAULT_STEP,
         inputs = rows(&inputs),
         params = rows(&params),
         outputs = rows(&scalar_outputs),

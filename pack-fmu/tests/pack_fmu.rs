@@ -33,6 +33,10 @@ fn archive_layout() {
         [
             "binaries/linux64/DualRotorCasing.so",
             "documentation/index.html",
+            "extra/cross-check/DualRotorCasing_cc.opt",
+            "extra/cross-check/DualRotorCasing_in.csv",
+            "extra/cross-check/DualRotorCasing_ref.csv",
+            "extra/cross-check/DualRotorCasing_ref.opt",
             "modelDescription.xml",
             "resources/default-geometry.json",
             "resources/engine-scale-geometry.json",
