@@ -17,7 +17,7 @@ use crate::sim::{SimConfig, SimError, Simulation};
 /// Where the FMU's unpacked `resources/` folder is, as the importer said.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Resources {
-    /// No resource location (NULL or empty; fmusim passes NULL without `resources/`).
+    /// No resource location (NULL or empty).
     None,
     Dir(PathBuf),
     /// A location that names no usable folder, and why.
