@@ -168,3 +168,142 @@ fn geometry_option_uses_the_file() {
     assert_eq!(code, 0);
     assert_eq!(a, b);
 }
+
+/// A float64 `.npy` file: its shape and its values, row-major.
+fn read_npy(path: &std::path::Path) -> ((usize, usize), Vec<f64>) {
+    let bytes = std::fs::read(path).unwrap();
+    assert_eq!(&bytes[..8], b"\x93NUMPY\x01\x00", "{}", path.display());
+    let len = u16::from_le_bytes([bytes[8], bytes[9]]) as usize;
+    assert_eq!((10 + len) % 64, 0, "header padding");
+    let header = std::str::from_utf8(&bytes[10..10 + len]).unwrap();
+    assert!(header.contains("'descr': '<f8'"), "{header}");
+    assert!(header.contains("'fortran_order': False"), "{header}");
+    assert!(header.ends_with('\n'));
+    let shape = header.split("'shape': (").nth(1).unwrap();
+    let dims: Vec<usize> = shape
+        .split(')')
+        .next()
+        .unwrap()
+        .split(',')
+        .map(|d| d.trim().parse().unwrap())
+        .collect();
+    let data: Vec<f64> = bytes[10 + len..]
+        .chunks_exact(8)
+        .map(|c| f64::from_le_bytes(c.try_into().unwrap()))
+        .collect();
+    assert_eq!(data.len(), dims[0] * dims[1]);
+    ((dims[0], dims[1]), data)
+}
+
+#[test]
+fn matrices_writes_the_assembled_system() {
+    use dual_rotor_casing::model::{CasingModel, Geometry, Model, ModelOptions};
+    let dir = std::env::temp_dir().join(format!("dual-rotor-matrices-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let (code, out, err) = run(&["matrices", "--out", dir.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    let model = Model::default_model();
+    let n = model.n();
+    assert_eq!(out.lines().next(), Some("file,rows,cols"));
+    assert!(out.contains(&format!("M.npy,{n},{n}\n")), "{out}");
+
+    let read = |name: &str| {
+        let (shape, data) = read_npy(&dir.join(name));
+        assert_eq!(shape, (n, n), "{name}");
+        data
+    };
+    for (name, sign) in [
+        ("M.npy", 1.0),
+        ("K.npy", 1.0),
+        ("C.npy", 1.0),
+        ("G_LP.npy", -1.0),
+        ("G_HP.npy", -1.0),
+    ] {
+        let a = read(name);
+        let scale = a.iter().fold(0.0f64, |s, x| s.max(x.abs()));
+        assert!(scale > 0.0, "{name} is zero");
+        for i in 0..n {
+            for j in 0..n {
+                assert!(
+                    (a[i * n + j] - sign * a[j * n + i]).abs() <= 1e-12 * scale,
+                    "{name}[{i}, {j}]"
+                );
+            }
+        }
+    }
+    // Row-major, bit for bit the library's matrices.
+    let k = read("K.npy");
+    let g = read("G_HP.npy");
+    for (i, j) in [(0, 0), (3, 8), (n - 1, n - 2)] {
+        assert_eq!(
+            k[i * n + j].to_bits(),
+            model.k[(i, j)].to_bits(),
+            "K[{i}, {j}]"
+        );
+        assert_eq!(g[i * n + j].to_bits(), model.g_hp[(i, j)].to_bits());
+    }
+
+    let dofs = std::fs::read_to_string(dir.join("dofs.csv")).unwrap();
+    let rows: Vec<Vec<&str>> = dofs
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').collect())
+        .collect();
+    assert_eq!(dofs.lines().next(), Some("index,structure,node,dof"));
+    assert_eq!(rows.len(), n);
+    assert_eq!(rows[0], ["0", "lp", "1", "ux"]);
+    for (i, r) in rows.iter().enumerate() {
+        assert_eq!(r[0], i.to_string());
+    }
+    let discs = std::fs::read_to_string(dir.join("discs.csv")).unwrap();
+    let lines: Vec<&str> = discs.lines().collect();
+    assert_eq!(
+        lines[0],
+        "disc,structure,node,unbalance_kg_m,unbalance_phase_rad"
+    );
+    assert_eq!(lines.len(), 1 + model.discs.len());
+    let d1: Vec<&str> = lines[1].split(',').collect();
+    let disc = &model.discs[0];
+    assert_eq!(d1[1], disc.structure.name());
+    assert_eq!(d1[2], (disc.node + 1).to_string());
+    assert_eq!(d1[3].parse::<f64>().unwrap(), disc.unbalance_kg_m);
+    // The disc's ux row in the DOF table is the one the library numbers.
+    let ux = model
+        .layout
+        .free_dof(disc.structure, disc.node, dual_rotor_casing::model::Dof::Ux)
+        .unwrap();
+    assert_eq!(rows[ux][1..], [d1[1], d1[2], "ux"]);
+
+    // The point-mass casing: fewer DOFs.
+    let (code, _, err) = run(&[
+        "matrices",
+        "--out",
+        dir.to_str().unwrap(),
+        "--casing",
+        "point_mass",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let g = Geometry::default_model();
+    let pm = Model::build(
+        &g,
+        ModelOptions {
+            casing: CasingModel::PointMass,
+            ..ModelOptions::from_geometry(&g)
+        },
+    )
+    .unwrap();
+    assert!(pm.n() < n);
+    let (shape, _) = read_npy(&dir.join("M.npy"));
+    assert_eq!(shape, (pm.n(), pm.n()));
+    std::fs::remove_dir_all(&dir).unwrap();
+
+    for args in [
+        vec!["matrices"],
+        vec!["matrices", "--out", "/tmp/x", "--casing", "shell"],
+    ] {
+        let (code, out, err) = run(&args);
+        assert_eq!(code, 2, "{args:?}");
+        assert!(out.is_empty());
+        assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+    }
+}
