@@ -9,21 +9,23 @@ analysis (`dual-rotor campbell`, 20 rev/min steps). A second panel tracks the li
 The speeds (step --rpm-step, default 100 rev/min) run in parallel worker processes
 (concurrent.futures.ProcessPoolExecutor) with a progress bar on stderr; a case whose FMU step is
 refused (fmi2Discard: the response diverged) or that raises is reported as failed and drawn as a
-grey band.
+grey band. `--modes K` runs every speed with the reduced-order model (`solver.modes` = K); the
+wall time of the cases is printed.
 Writes fig4_cascade.png, fig4_cascade.csv (long format rpm,frequency_hz,amplitude_m up to
 --fmax, default 500 Hz), fig4_orders.csv (per speed: contact fraction and the amplitude of each
 line), fig4_resonances.csv (the Campbell crossings) and fig4_cases.csv (rpm, status, message).
 
 Signal processing: each case is kept short, 2 s simulated from the linear steady state
-(solver.start_steady = true) at a 1e-4 s communication step, first 1 s discarded as transient:
-starting from the steady unbalance response only the rub-induced disturbance has to settle, and
-the slowest mode decays at least like exp(-2.5 t), below 10 % by 1 s, which is enough for a
-cascade whose colour scale spans decades. The remaining 1 s (10 000 samples) is Hann-windowed
-and transformed in one 10 000-point FFT: frequency resolution 1 Hz (Hann main lobe +-2 Hz).
-A line's amplitude is the largest bin within one bin of its frequency.
+(solver.start_steady = true) at a 1e-4 s communication step (--dt), first 1 s discarded as
+transient: starting from the steady unbalance response only the rub-induced disturbance has
+to settle, and the slowest mode decays at least like exp(-2.5 t), below 10 % by 1 s, which is
+enough for a cascade whose colour scale spans decades. The remaining 1 s (10 000 samples) is
+Hann-windowed and transformed in one 10 000-point FFT: frequency resolution 1 Hz (Hann main
+lobe +-2 Hz). A line's amplitude is the largest bin within one bin of its frequency.
 """
 import os
 import sys
+import time
 
 import numpy as np
 
@@ -37,10 +39,10 @@ STYLE = {"f1": ("w", "-"), "f2": ("w", "-"), "f2-f1": ("#ff7f0e", "--"),
 
 
 def case(arg):
-    rpm, eta, stop, discard, fmu, fmax, sv = arg
-    r = common.simulate(rpm, eta, stop, sv, outputs=["disc[1].ux", "rub.contact"], fmu=fmu)
+    rpm, eta, stop, discard, fmu, fmax, sv, dt = arg
+    r = common.simulate(rpm, eta, stop, sv, outputs=["disc[1].ux", "rub.contact"], fmu=fmu, dt=dt)
     s = common.steady(r, discard)
-    f, A = common.spectrum(s["disc[1].ux"])
+    f, A = common.spectrum(s["disc[1].ux"], dt)
     orders = {k: common.line_amplitude(f, A, fl) for k, fl in common.freq_lines(rpm, eta).items()}
     band = f <= fmax
     return {"f": f[band], "A": A[band], "orders": orders,
@@ -59,12 +61,24 @@ def main():
     ap.add_argument("--no-rub", action="store_true", help="rub.enabled = false (linear cascade)")
     ap.add_argument("--bin", default=common.BIN, help="path of the dual-rotor tool")
     ap.add_argument("--workers", type=int, default=None)
+    ap.add_argument("--modes", type=int, default=0,
+                    help="solver.modes: fixed-interface modes of the reduced model (default 0, "
+                         "the full model)")
+    ap.add_argument("--dt", type=float, default=common.DT,
+                    help="output interval, s (default 1e-4 s, the internal step)")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
     sv = common.start(a, **({"rub.enabled": False} if a.no_rub else {}))
+    if a.modes:
+        sv["solver.modes"] = a.modes
     rpms = np.arange(a.rpm_from, a.rpm_to + 1e-6, a.rpm_step)
-    res = common.pmap(case, [(float(n), a.eta, a.stop, a.discard, a.fmu, a.fmax, sv) for n in rpms],
-                      a.workers, label="fig4 ")
+    t0 = time.perf_counter()
+    res = common.pmap(case, [(float(n), a.eta, a.stop, a.discard, a.fmu, a.fmax, sv, a.dt)
+                             for n in rpms], a.workers, label="fig4 ")
+    wall = time.perf_counter() - t0
+    print(f"{len(rpms)} speeds x {a.stop:g} s simulated in {wall:.2f} s wall with "
+          f"{a.workers or os.cpu_count()} worker processes, solver.modes = {a.modes} "
+          f"({'the full model' if a.modes == 0 else 'reduced model'}), output interval {a.dt:g} s")
     ok = [r for r in res if "error" not in r]
     if not ok:
         print("all cases failed:", res[0]["error"])
