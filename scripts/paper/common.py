@@ -145,11 +145,43 @@ def simulate(rpm, eta, stop=3.0, start_values=None, outputs=OUTPUTS, fmu=FMU, dt
 
     try:
         return simulate_fmu(fmu, stop_time=stop, output_interval=dt, start_values=sv,
-                            output=list(outputs), debug_logging=True, logger=logger)
+                            output=list(outputs), debug_logging=True, logger=logger,
+                            model_description=model_description(fmu))
     except Exception as e:
         if problems:  # the first is the cause: fmpy steps on after a discard, which errors
             raise FMUFailure(*problems[0]) from e
         raise
+
+
+_MODEL_DESCRIPTIONS = {}
+
+
+def model_description(fmu):
+    """fmpy's model description of an FMU file or extracted directory, read once per process
+    (parsing it costs about as much as a short simulation)."""
+    from fmpy import read_model_description
+    key = os.path.abspath(fmu)
+    if key not in _MODEL_DESCRIPTIONS:
+        _MODEL_DESCRIPTIONS[key] = read_model_description(fmu)
+    return _MODEL_DESCRIPTIONS[key]
+
+
+def extracted(fmu):
+    """A context manager: the FMU unzipped once into a temporary directory (its path), for the
+    cases of a script to share; removed afterwards."""
+    import contextlib
+    import shutil
+
+    from fmpy import extract
+
+    @contextlib.contextmanager
+    def cm():
+        d = extract(fmu)
+        try:
+            yield d
+        finally:
+            shutil.rmtree(d, ignore_errors=True)
+    return cm()
 
 
 def steady(r, discard):

@@ -73,8 +73,9 @@ def main():
         sv["solver.modes"] = a.modes
     rpms = np.arange(a.rpm_from, a.rpm_to + 1e-6, a.rpm_step)
     t0 = time.perf_counter()
-    res = common.pmap(case, [(float(n), a.eta, a.stop, a.discard, a.fmu, a.fmax, sv, a.dt)
-                             for n in rpms], a.workers, label="fig4 ")
+    with common.extracted(a.fmu) as fmu_dir:
+        res = common.pmap(case, [(float(n), a.eta, a.stop, a.discard, fmu_dir, a.fmax, sv, a.dt)
+                                 for n in rpms], a.workers, label="fig4 ")
     wall = time.perf_counter() - t0
     print(f"{len(rpms)} speeds x {a.stop:g} s simulated in {wall:.2f} s wall with "
           f"{a.workers or os.cpu_count()} worker processes, solver.modes = {a.modes} "
