@@ -3,8 +3,10 @@
 pub mod assembly;
 pub mod geometry;
 pub mod layout;
+pub mod reduced;
 pub mod samples;
 
 pub use assembly::{Model, ModelError, ModelOptions};
 pub use geometry::{CasingModel, Geometry, GeometryError, Structure, TorsionBc};
 pub use layout::{Dof, Layout};
+pub use reduced::{Reduction, ReductionError};

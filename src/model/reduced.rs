@@ -1,0 +1,417 @@
+//! Craig-Bampton reduction (Craig and Bampton, "Coupling of substructures for dynamic
+//! analyses", AIAA J. 6 (1968) 1313-1319) of the assembled model onto a set of boundary DOFs
+//! kept physical and the lowest fixed-interface modes of the rest.
+//!
+//! With the free DOFs split into boundary b and interior i, the displacements are
+//! `u = T q`, `q = [u_b; eta]`,
+//!
+//! ```text
+//! T = [[I, 0], [Psi, Phi]],   Psi = -K_ii^-1 K_ib,   K_ii Phi = M_ii Phi Lambda,   Phi^T M_ii Phi = I,
+//! ```
+//!
+//! Psi the constraint modes (the static shape of the interior for a unit boundary motion) and
+//! Phi the k lowest modes of the interior with the boundary held, mass-normalised. Every matrix
+//! of the model is projected once, `A_r = T^T A T` (the gyroscopic matrices per unit spin, so
+//! that speed changes and run-ups stay valid), the load columns as `B_r = T^T B`. The boundary
+//! DOFs are the first coordinates of q, in the order given. K_ii must be positive definite: the
+//! boundary has to hold every rigid motion (the rotors' free torsion included); a boundary
+//! that does not is refused.
+//!
+//! With every interior mode kept the reduction is a change of basis and the reduced model has
+//! the full model's eigenvalues; `K_r = diag(K_bb + K_bi Psi, Lambda)` (the constraint modes
+//! are K-orthogonal to the fixed-interface modes), `M_r`'s modal block is the identity.
+
+use std::fmt;
+
+use faer::linalg::solvers::Solve;
+use faer::{Mat, Side};
+
+use super::assembly::Model;
+use super::geometry::Structure;
+use super::layout::Dof;
+
+/// Why a model cannot be reduced.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ReductionError {
+    /// More modes asked for than there are interior DOFs.
+    TooManyModes { modes: usize, interior: usize },
+    /// A boundary DOF that is not a free DOF of the model, or one given twice.
+    BadBoundary { dof: usize, n: usize },
+    /// `K_ii` is not positive definite: the boundary does not hold every rigid motion.
+    InteriorNotDefinite { interior: usize },
+    /// `M_ii` is not positive definite.
+    MassNotDefinite { interior: usize },
+    /// The eigen-decomposition of the interior failed.
+    Eigen { interior: usize },
+}
+
+impl fmt::Display for ReductionError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ReductionError::TooManyModes { modes, interior } => write!(
+                f,
+                "{modes} fixed-interface modes asked for, but the model has only {interior} \
+                 interior DOFs (at most {interior}; 0 is the full model)"
+            ),
+            ReductionError::BadBoundary { dof, n } => write!(
+                f,
+                "boundary DOF {dof} is not a free DOF of the model (0..{n}) or is given twice"
+            ),
+            ReductionError::InteriorNotDefinite { interior } => write!(
+                f,
+                "the stiffness of the {interior} interior DOFs is not positive definite: the \
+                 boundary DOFs do not hold every rigid motion of the model"
+            ),
+            ReductionError::MassNotDefinite { interior } => write!(
+                f,
+                "the mass of the {interior} interior DOFs is not positive definite"
+            ),
+            ReductionError::Eigen { interior } => write!(
+                f,
+                "the eigen-decomposition of the {interior} interior DOFs failed"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for ReductionError {}
+
+/// A Craig-Bampton reduced model.
+#[derive(Debug, Clone)]
+pub struct Reduction {
+    /// Free DOFs kept physical, the first coordinates of q in this order.
+    pub boundary: Vec<usize>,
+    /// The other free DOFs, ascending.
+    pub interior: Vec<usize>,
+    /// `u = T q`, n x n_r (rows in the free numbering).
+    pub t: Mat<f64>,
+    /// Natural frequencies of the kept fixed-interface modes (rad/s), ascending.
+    pub frequencies: Vec<f64>,
+    pub m: Mat<f64>,
+    pub k: Mat<f64>,
+    pub c: Mat<f64>,
+    pub g_lp: Mat<f64>,
+    pub g_hp: Mat<f64>,
+    /// `Phi^T M_ii` (k x n_i), the modal part of the projection of a full displacement.
+    modal: Mat<f64>,
+    /// `Psi` (n_i x n_b).
+    psi: Mat<f64>,
+}
+
+/// The DOFs the reduced model keeps physical: every disc's ux, uy, rz (the unbalance
+/// coupling's DOFs; the rub disc's are also the rub's) and the rub casing node's ux, uy, in
+/// that order, in the free numbering; constrained ones are left out.
+pub fn boundary_dofs(model: &Model) -> Vec<usize> {
+    let l = &model.layout;
+    let mut out: Vec<usize> = Vec::new();
+    let mut add = |i: Option<usize>| {
+        if let Some(i) = i
+            && !out.contains(&i)
+        {
+            out.push(i);
+        }
+    };
+    for d in &model.discs {
+        for dof in [Dof::Ux, Dof::Uy, Dof::Rz] {
+            add(l.free_dof(d.structure, d.node, dof));
+        }
+    }
+    if let Some(r) = model.rub {
+        for dof in [Dof::Ux, Dof::Uy] {
+            add(l.free_dof(Structure::Casing, r.casing_node, dof));
+        }
+    }
+    out
+}
+
+/// The rows `rows` and columns `cols` of `a`.
+fn block(a: &Mat<f64>, rows: &[usize], cols: &[usize]) -> Mat<f64> {
+    Mat::from_fn(rows.len(), cols.len(), |i, j| a[(rows[i], cols[j])])
+}
+
+/// Reduce `model` onto `boundary` (free DOFs) and its `modes` lowest fixed-interface modes.
+pub fn reduce(
+    model: &Model,
+    boundary: &[usize],
+    modes: usize,
+) -> Result<Reduction, ReductionError> {
+    let n = model.n();
+    let mut is_boundary = vec![false; n];
+    for &b in boundary {
+        match is_boundary.get_mut(b) {
+            Some(slot) if !*slot => *slot = true,
+            _ => return Err(ReductionError::BadBoundary { dof: b, n }),
+        }
+    }
+    let interior: Vec<usize> = (0..n).filter(|&i| !is_boundary[i]).collect();
+    let (nb, ni) = (boundary.len(), interior.len());
+    if modes > ni {
+        return Err(ReductionError::TooManyModes {
+            modes,
+            interior: ni,
+        });
+    }
+    let k_ii = block(&model.k, &interior, &interior);
+    let k_ib = block(&model.k, &interior, boundary);
+    let m_ii = block(&model.m, &interior, &interior);
+    let k_llt = k_ii
+        .llt(Side::Lower)
+        .map_err(|_| ReductionError::InteriorNotDefinite { interior: ni })?;
+    let psi = -k_llt.solve(&k_ib);
+
+    // K_ii Phi = M_ii Phi Lambda as the symmetric L^-1 K_ii L^-T y = lambda y, M_ii = L L^T.
+    let m_llt = m_ii
+        .llt(Side::Lower)
+        .map_err(|_| ReductionError::MassNotDefinite { interior: ni })?;
+    let l = m_llt.L();
+    let mut x = k_ii.clone();
+    l.solve_lower_triangular_in_place(x.as_mut());
+    let mut s = x.transpose().to_owned();
+    l.solve_lower_triangular_in_place(s.as_mut());
+    let s = Mat::from_fn(ni, ni, |i, j| 0.5 * (s[(i, j)] + s[(j, i)]));
+    let eig = s
+        .self_adjoint_eigen(Side::Lower)
+        .map_err(|_| ReductionError::Eigen { interior: ni })?;
+    let vecs = eig.U();
+    let mut phi = Mat::from_fn(ni, modes, |i, j| vecs[(i, j)]);
+    l.transpose().solve_upper_triangular_in_place(phi.as_mut());
+
+    let nr = nb + modes;
+    let mut t = Mat::<f64>::zeros(n, nr);
+    for (j, &b) in boundary.iter().enumerate() {
+        t[(b, j)] = 1.0;
+    }
+    for (r, &i) in interior.iter().enumerate() {
+        for j in 0..nb {
+            t[(i, j)] = psi[(r, j)];
+        }
+        for j in 0..modes {
+            t[(i, nb + j)] = phi[(r, j)];
+        }
+    }
+    let project = |a: &Mat<f64>| t.transpose() * a * &t;
+    let modal = phi.transpose() * &m_ii;
+    let k = project(&model.k);
+    // The Rayleigh quotients: more accurate than the eigenvalues of the scaled problem, whose
+    // error is rounding of its largest eigenvalue.
+    let frequencies = (0..modes)
+        .map(|j| k[(nb + j, nb + j)].max(0.0).sqrt())
+        .collect();
+    Ok(Reduction {
+        boundary: boundary.to_vec(),
+        interior,
+        frequencies,
+        m: project(&model.m),
+        k,
+        c: project(&model.c),
+        g_lp: project(&model.g_lp),
+        g_hp: project(&model.g_hp),
+        t,
+        modal,
+        psi,
+    })
+}
+
+impl Reduction {
+    /// Number of reduced coordinates, boundary DOFs plus modes.
+    pub fn n(&self) -> usize {
+        self.t.ncols()
+    }
+
+    /// Number of fixed-interface modes kept.
+    pub fn modes(&self) -> usize {
+        self.t.ncols() - self.boundary.len()
+    }
+
+    /// The reduced coordinate of a free DOF kept physical.
+    pub fn coordinate(&self, free: usize) -> Option<usize> {
+        self.boundary.iter().position(|&b| b == free)
+    }
+
+    /// `T^T B` of load columns B (n x m).
+    pub fn project_columns(&self, b: &Mat<f64>) -> Mat<f64> {
+        self.t.transpose() * b
+    }
+
+    /// The reduced coordinates of a full displacement u (free numbering): `u_b` and
+    /// `eta = Phi^T M_ii (u_i - Psi u_b)`, exact for a u in the span of T.
+    pub fn coordinates(&self, u: &[f64]) -> Vec<f64> {
+        let nb = self.boundary.len();
+        let ub: Vec<f64> = self.boundary.iter().map(|&b| u[b]).collect();
+        let rel: Vec<f64> = self
+            .interior
+            .iter()
+            .enumerate()
+            .map(|(r, &i)| u[i] - (0..nb).map(|j| self.psi[(r, j)] * ub[j]).sum::<f64>())
+            .collect();
+        let mut q = ub;
+        for j in 0..self.modes() {
+            q.push((0..rel.len()).map(|r| self.modal[(j, r)] * rel[r]).sum());
+        }
+        q
+    }
+
+    /// `out = T q` (no allocation).
+    pub fn expand(&self, q: &[f64], out: &mut [f64]) {
+        out.fill(0.0);
+        for (j, &qj) in q.iter().enumerate() {
+            if qj != 0.0 {
+                for (o, t) in out.iter_mut().zip(self.t.col_as_slice(j)) {
+                    *o += t * qj;
+                }
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn eigenvalues(m: &Mat<f64>, k: &Mat<f64>) -> Vec<f64> {
+        let llt = m.llt(Side::Lower).unwrap();
+        let l = llt.L();
+        let mut x = k.clone();
+        l.solve_lower_triangular_in_place(x.as_mut());
+        let mut y = x.transpose().to_owned();
+        l.solve_lower_triangular_in_place(y.as_mut());
+        let mut w = y.self_adjoint_eigenvalues(Side::Lower).unwrap();
+        w.sort_by(f64::total_cmp);
+        w
+    }
+
+    fn max_abs(a: &Mat<f64>) -> f64 {
+        a.as_ref().norm_max()
+    }
+
+    #[test]
+    fn boundary_holds_discs_and_the_rub_casing_node() {
+        let model = Model::default_model();
+        let b = boundary_dofs(&model);
+        // Four discs' ux, uy (rz of the clamped turbine discs left out), two rz, two casing.
+        assert_eq!(b.len(), 4 * 2 + 2 + 2, "{b:?}");
+        let r = model.rub.unwrap();
+        let d = &model.discs[r.disc];
+        assert_eq!(
+            b[..3],
+            [Dof::Ux, Dof::Uy, Dof::Rz]
+                .map(|c| model.layout.free_dof(d.structure, d.node, c).unwrap())
+        );
+    }
+
+    #[test]
+    fn all_interior_modes_reproduce_the_full_eigenvalues() {
+        let model = Model::default_model();
+        let b = boundary_dofs(&model);
+        let ni = model.n() - b.len();
+        let r = reduce(&model, &b, ni).unwrap();
+        let full = eigenvalues(&model.m, &model.k);
+        let red = eigenvalues(&r.m, &r.k);
+        assert_eq!(full.len(), red.len());
+        for (i, (a, b)) in full.iter().zip(&red).enumerate() {
+            assert!(
+                (a - b).abs() <= 1e-8 * a.abs(),
+                "eigenvalue {i}: {a} vs {b}"
+            );
+        }
+    }
+
+    #[test]
+    fn craig_bampton_blocks() {
+        let model = Model::default_model();
+        let b = boundary_dofs(&model);
+        let nb = b.len();
+        let k = 10;
+        let r = reduce(&model, &b, k).unwrap();
+        assert_eq!((r.n(), r.modes()), (nb + k, k));
+        // The boundary block of K_r is the Guyan (Schur complement) stiffness, the modal block
+        // Lambda, and the two are uncoupled; the modal block of M_r is the identity.
+        let ii = &r.interior;
+        let k_bb = block(&model.k, &b, &b);
+        let k_bi = block(&model.k, &b, ii);
+        let k_ii = block(&model.k, ii, ii);
+        let guyan = &k_bb - &k_bi * k_ii.llt(Side::Lower).unwrap().solve(k_bi.transpose());
+        let scale = max_abs(&k_bb);
+        let kr_bb = Mat::from_fn(nb, nb, |i, j| r.k[(i, j)]);
+        assert!(max_abs(&(&kr_bb - &guyan)) <= 1e-9 * scale);
+        for i in 0..nb {
+            for j in 0..k {
+                assert!(
+                    r.k[(i, nb + j)].abs() <= 1e-9 * scale,
+                    "K_r[{i}, {}]",
+                    nb + j
+                );
+            }
+        }
+        // Off the diagonal of Lambda: rounding of the interior's largest eigenvalue.
+        let top = r.frequencies[k - 1].powi(2);
+        for i in 0..k {
+            for j in 0..k {
+                let want = if i == j { 1.0 } else { 0.0 };
+                assert!((r.m[(nb + i, nb + j)] - want).abs() < 1e-9);
+                if i != j {
+                    let err = r.k[(nb + i, nb + j)].abs();
+                    assert!(err <= 1e-5 * top, "K_r modal [{i}, {j}]: {err}");
+                }
+            }
+        }
+        assert!(
+            r.frequencies
+                .windows(2)
+                .all(|w| w[0] <= w[1] * (1.0 + 1e-6))
+        );
+        // The Guyan mass T_c^T M T_c, T_c = [I; Psi], is the boundary block of M_r.
+        let tc = Mat::from_fn(model.n(), nb, |i, j| r.t[(i, j)]);
+        let guyan_m = tc.transpose() * &model.m * &tc;
+        let mr_bb = Mat::from_fn(nb, nb, |i, j| r.m[(i, j)]);
+        assert!(max_abs(&(&mr_bb - &guyan_m)) <= 1e-12 * max_abs(&guyan_m));
+        // The projection recovers a projection recovers a displacement in the span of T.
+        let q: Vec<f64> = (0..r.n()).map(|i| (i as f64 * 0.37).sin()).collect();
+        let mut u = vec![0.0; model.n()];
+        r.expand(&q, &mut u);
+        let back = r.coordinates(&u);
+        for (a, b) in q.iter().zip(&back) {
+            assert!((a - b).abs() < 1e-9, "{a} vs {b}");
+        }
+    }
+
+    #[test]
+    fn refuses_too_many_modes_and_a_boundary_without_the_rigid_motions() {
+        let model = Model::default_model();
+        let b = boundary_dofs(&model);
+        let ni = model.n() - b.len();
+        let e = reduce(&model, &b, ni + 1).unwrap_err();
+        assert_eq!(
+            e,
+            ReductionError::TooManyModes {
+                modes: ni + 1,
+                interior: ni
+            }
+        );
+        assert!(e.to_string().contains(&format!("only {ni} interior")));
+        // Free-free torsion: a boundary without any rz leaves the rotors' free rotation inside.
+        let g = crate::model::Geometry::default_model();
+        let free = Model::build(
+            &g,
+            crate::model::ModelOptions {
+                casing: crate::model::CasingModel::Beam,
+                torsion: crate::model::TorsionBc::FreeFree,
+            },
+        )
+        .unwrap();
+        let lateral: Vec<usize> = boundary_dofs(&free)
+            .into_iter()
+            .filter(|&i| free.layout.describe_free(i).unwrap().2 != Dof::Rz)
+            .collect();
+        let e = reduce(&free, &lateral, 4).unwrap_err();
+        assert!(
+            matches!(e, ReductionError::InteriorNotDefinite { .. }),
+            "{e}"
+        );
+        assert!(reduce(&free, &boundary_dofs(&free), 4).is_ok());
+        assert!(matches!(
+            reduce(&model, &[0, 0], 1),
+            Err(ReductionError::BadBoundary { dof: 0, .. })
+        ));
+    }
+}
