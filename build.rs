@@ -118,12 +118,23 @@ fn check(vars: &[VarSpec]) {
                 );
             }
             (false, None, _) => {}
+            // An Integer parameter may declare a range; it starts inside it.
+            (false, Some((min, max)), Some(Value::Integer(n))) if v.ty == Type::Integer => {
+                assert!(
+                    min <= max && (min..=max).contains(&f64::from(*n)),
+                    "{}: start {n} outside [{min}, {max}]",
+                    v.name
+                );
+            }
             (true, ..) => panic!(
                 "{}: a Real parameter or input needs a range and a start",
                 v.name
             ),
             (false, Some(_), _) => {
-                panic!("{}: only Real parameters and inputs have a range", v.name)
+                panic!(
+                    "{}: only Real and Integer parameters and inputs have a range",
+                    v.name
+                )
             }
         }
         if let Some(u) = v.unit {
@@ -348,7 +359,11 @@ fn scalar_variable(w: &mut W, v: &VarSpec) -> io::Result<()> {
             if let Some(du) = v.display_unit {
                 attrs.push(("displayUnit", du));
             }
-            let range = v.range.map(|(min, max)| (real(min), real(max)));
+            let range = v.range.map(|(min, max)| match v.ty {
+                // Integer bounds are whole numbers: written without a decimal point.
+                Type::Integer => (format!("{}", min as i64), format!("{}", max as i64)),
+                _ => (real(min), real(max)),
+            });
             if let Some((min, max)) = &range {
                 attrs.push(("min", min.as_str()));
                 attrs.push(("max", max.as_str()));

@@ -2,8 +2,10 @@
 //! through the public `Simulation` API, on one thread, with and without the rub law, each with
 //! and without the unbalance's lateral-torsional coupling (`model.unbalance_coupling`).
 //!
-//! Usage: `realtime [SECONDS] [--steady]` (default 5 s of simulated time, started from rest;
-//! `--steady` starts from the linear steady unbalance response instead). The communication step
+//! Usage: `realtime [SECONDS] [--steady] [--modes K]` (default 5 s of simulated time, started
+//! from rest; `--steady` starts from the linear steady unbalance response instead; `--modes K`
+//! also runs the four cases with the reduced model of K fixed-interface modes, `solver.modes`,
+//! and reports the full / reduced time per step). The communication step
 //! is 1e-3 s, as an FMU master would call `doStep`; the internal step is the default
 //! `solver.step`. The real-time factor is simulated seconds / wall seconds of the `advance`
 //! calls (building the model and the first factorisation are timed separately).
@@ -30,6 +32,7 @@ const BLOCK: usize = 100;
 struct Case {
     rub: bool,
     coupled: bool,
+    modes: usize,
     sim: Simulation,
     build: Duration,
     wall: Duration,
@@ -38,8 +41,9 @@ struct Case {
 }
 
 impl Case {
-    fn new(rub: bool, coupled: bool, steady: bool) -> Result<Self, Box<dyn Error>> {
+    fn new(rub: bool, coupled: bool, steady: bool, modes: usize) -> Result<Self, Box<dyn Error>> {
         let mut config = SimConfig::new(Geometry::default_model());
+        config.modes = modes;
         config.rub_enabled = rub;
         config.unbalance_coupling = coupled;
         config.start_steady = steady;
@@ -49,6 +53,7 @@ impl Case {
         Ok(Case {
             rub,
             coupled,
+            modes,
             sim,
             build: start.elapsed(),
             wall: Duration::ZERO,
@@ -74,11 +79,22 @@ impl Case {
 fn main() -> Result<(), Box<dyn Error>> {
     let mut seconds = 5.0;
     let mut steady = false;
-    for arg in std::env::args().skip(1) {
+    let mut modes = None;
+    let mut args = std::env::args().skip(1);
+    while let Some(arg) = args.next() {
         match arg.as_str() {
             "--steady" => steady = true,
+            "--modes" => {
+                let k = args.next().unwrap_or_default();
+                modes = Some(
+                    k.parse::<usize>()
+                        .ok()
+                        .filter(|&k| k > 0)
+                        .ok_or_else(|| format!("--modes needs a number > 0, got `{k}`"))?,
+                );
+            }
             "-h" | "--help" => {
-                println!("usage: realtime [SECONDS] [--steady]");
+                println!("usage: realtime [SECONDS] [--steady] [--modes K]");
                 return Ok(());
             }
             s => {
@@ -90,12 +106,12 @@ fn main() -> Result<(), Box<dyn Error>> {
             }
         }
     }
-    let mut cases = [
-        Case::new(false, false, steady)?,
-        Case::new(true, false, steady)?,
-        Case::new(false, true, steady)?,
-        Case::new(true, true, steady)?,
-    ];
+    let mut cases = Vec::new();
+    for k in std::iter::once(0).chain(modes) {
+        for (rub, coupled) in [(false, false), (true, false), (false, true), (true, true)] {
+            cases.push(Case::new(rub, coupled, steady, k)?);
+        }
+    }
     let step = cases[0].sim.config().step;
     // The same sub-step count as `Simulation::advance`.
     let nsub = ((COMM_STEP / step) - 1e-9).ceil().max(1.0) as usize;
@@ -119,16 +135,21 @@ fn main() -> Result<(), Box<dyn Error>> {
         if steady { "the steady state" } else { "rest" },
     );
     println!(
-        "case               build_s    wall_s  rt_factor     steps  us_per_step   contact_%   max_normal_N"
+        "case                        build_s    wall_s  rt_factor     steps  us_per_step   contact_%   max_normal_N"
     );
     for c in &cases {
         let wall = c.wall.as_secs_f64();
         println!(
-            "{:<16} {:>9.4} {:>9.3} {:>10.2} {:>9} {:>12.3} {:>11.1} {:>14.3}",
+            "{:<25} {:>9.4} {:>9.3} {:>10.2} {:>9} {:>12.3} {:>11.1} {:>14.3}",
             format!(
-                "{}{}",
+                "{}{}{}",
                 if c.rub { "rub" } else { "no-rub" },
-                if c.coupled { "/coupled" } else { "" }
+                if c.coupled { "/coupled" } else { "" },
+                if c.modes > 0 {
+                    format!(" modes={}", c.modes)
+                } else {
+                    String::new()
+                }
             ),
             c.build.as_secs_f64(),
             wall,
@@ -150,6 +171,15 @@ fn main() -> Result<(), Box<dyn Error>> {
         w(2) / w(0),
         w(3) / w(1)
     );
+    if modes.is_some() {
+        let names = ["no-rub", "rub", "no-rub/coupled", "rub/coupled"];
+        for (i, name) in names.iter().enumerate() {
+            println!(
+                "full / reduced time per internal step, {name}: {:.3}",
+                w(i) / w(i + 4)
+            );
+        }
+    }
     println!(
         "(contact_% is the share of communication points in contact; the cases ran in turn, \
          in blocks of {BLOCK} communication steps)"

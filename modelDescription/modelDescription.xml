@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="DualRotorCasing" guid="{ddf109e5-5622-6952-3277-509b3aa53a0a}" description="Rub-impact dynamics of a dual-rotor aero-engine (LP and HP Timoshenko-beam rotors on bearings) with its casing: spool speeds and disc unbalances in; node, disc, bearing and rub responses out" generationTool="DualRotorCasing build.rs" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="DualRotorCasing" guid="{f5d9fc87-ec95-dc0d-8d42-aa627dcec5e3}" description="Rub-impact dynamics of a dual-rotor aero-engine (LP and HP Timoshenko-beam rotors on bearings) with its casing: spool speeds and disc unbalances in; node, disc, bearing and rub responses out" generationTool="DualRotorCasing build.rs" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="DualRotorCasing" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -261,705 +261,708 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- Index 47 -->
+    <ScalarVariable name="solver.modes" valueReference="209" description="reduced-order model: the number of fixed-interface modes of a Craig-Bampton model that keeps every disc&apos;s ux, uy, rz and the rub casing node&apos;s ux, uy physical; 0 = the full model (default); more modes than the model&apos;s interior DOFs is an error" causality="parameter" variability="fixed">
+      <Integer min="0" max="200" start="0"/>
+    </ScalarVariable>
+    <!-- Index 48 -->
     <ScalarVariable name="model.unbalance_coupling" valueReference="208" description="the unbalances turn with their discs&apos; twist and drive torsion, T_z = U (x&apos;&apos; sin psi - y&apos;&apos; cos psi); false: known loads on the rigid spool angle" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- Index 48 -->
+    <!-- Index 49 -->
     <ScalarVariable name="casing.model" valueReference="205" description="casing variant" causality="parameter" variability="fixed">
       <Enumeration declaredType="CasingModel" start="1"/>
     </ScalarVariable>
-    <!-- Index 49 -->
+    <!-- Index 50 -->
     <ScalarVariable name="torsion.boundary" valueReference="206" description="torsional boundary condition of the rotors" causality="parameter" variability="fixed">
       <Enumeration declaredType="TorsionBoundary" start="1"/>
     </ScalarVariable>
-    <!-- Index 50 -->
+    <!-- Index 51 -->
     <ScalarVariable name="model.geometry" valueReference="207" description="geometry file: a name in the FMU&apos;s resources/ or an absolute path; shipped: default-geometry.json (paper-fit: reproduces the paper&apos;s rub study), engine-scale-geometry.json (engine-scale sections and masses, rubs only near 3000 rev/min)" causality="parameter" variability="fixed">
       <String start="default-geometry.json"/>
     </ScalarVariable>
-    <!-- Index 51 -->
+    <!-- Index 52 -->
     <ScalarVariable name="lp.node[1].ux" valueReference="1010" description="lateral displacement x of lp node 1" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 52 -->
+    <!-- Index 53 -->
     <ScalarVariable name="lp.node[1].uy" valueReference="1011" description="lateral displacement y of lp node 1" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 53 -->
+    <!-- Index 54 -->
     <ScalarVariable name="lp.node[1].rz" valueReference="1012" description="torsional twist relative to the spool angle of lp node 1" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 54 -->
+    <!-- Index 55 -->
     <ScalarVariable name="lp.node[2].ux" valueReference="1020" description="lateral displacement x of lp node 2" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 55 -->
+    <!-- Index 56 -->
     <ScalarVariable name="lp.node[2].uy" valueReference="1021" description="lateral displacement y of lp node 2" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 56 -->
+    <!-- Index 57 -->
     <ScalarVariable name="lp.node[2].rz" valueReference="1022" description="torsional twist relative to the spool angle of lp node 2" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 57 -->
+    <!-- Index 58 -->
     <ScalarVariable name="lp.node[3].ux" valueReference="1030" description="lateral displacement x of lp node 3" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 58 -->
+    <!-- Index 59 -->
     <ScalarVariable name="lp.node[3].uy" valueReference="1031" description="lateral displacement y of lp node 3" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 59 -->
+    <!-- Index 60 -->
     <ScalarVariable name="lp.node[3].rz" valueReference="1032" description="torsional twist relative to the spool angle of lp node 3" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 60 -->
+    <!-- Index 61 -->
     <ScalarVariable name="lp.node[4].ux" valueReference="1040" description="lateral displacement x of lp node 4" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 61 -->
+    <!-- Index 62 -->
     <ScalarVariable name="lp.node[4].uy" valueReference="1041" description="lateral displacement y of lp node 4" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 62 -->
+    <!-- Index 63 -->
     <ScalarVariable name="lp.node[4].rz" valueReference="1042" description="torsional twist relative to the spool angle of lp node 4" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 63 -->
+    <!-- Index 64 -->
     <ScalarVariable name="lp.node[5].ux" valueReference="1050" description="lateral displacement x of lp node 5" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 64 -->
+    <!-- Index 65 -->
     <ScalarVariable name="lp.node[5].uy" valueReference="1051" description="lateral displacement y of lp node 5" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 65 -->
+    <!-- Index 66 -->
     <ScalarVariable name="lp.node[5].rz" valueReference="1052" description="torsional twist relative to the spool angle of lp node 5" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 66 -->
+    <!-- Index 67 -->
     <ScalarVariable name="lp.node[6].ux" valueReference="1060" description="lateral displacement x of lp node 6" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 67 -->
+    <!-- Index 68 -->
     <ScalarVariable name="lp.node[6].uy" valueReference="1061" description="lateral displacement y of lp node 6" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 68 -->
+    <!-- Index 69 -->
     <ScalarVariable name="lp.node[6].rz" valueReference="1062" description="torsional twist relative to the spool angle of lp node 6" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 69 -->
+    <!-- Index 70 -->
     <ScalarVariable name="lp.node[7].ux" valueReference="1070" description="lateral displacement x of lp node 7" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 70 -->
+    <!-- Index 71 -->
     <ScalarVariable name="lp.node[7].uy" valueReference="1071" description="lateral displacement y of lp node 7" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 71 -->
+    <!-- Index 72 -->
     <ScalarVariable name="lp.node[7].rz" valueReference="1072" description="torsional twist relative to the spool angle of lp node 7" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 72 -->
+    <!-- Index 73 -->
     <ScalarVariable name="lp.node[8].ux" valueReference="1080" description="lateral displacement x of lp node 8" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 73 -->
+    <!-- Index 74 -->
     <ScalarVariable name="lp.node[8].uy" valueReference="1081" description="lateral displacement y of lp node 8" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 74 -->
+    <!-- Index 75 -->
     <ScalarVariable name="lp.node[8].rz" valueReference="1082" description="torsional twist relative to the spool angle of lp node 8" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 75 -->
+    <!-- Index 76 -->
     <ScalarVariable name="lp.node[9].ux" valueReference="1090" description="lateral displacement x of lp node 9" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 76 -->
+    <!-- Index 77 -->
     <ScalarVariable name="lp.node[9].uy" valueReference="1091" description="lateral displacement y of lp node 9" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 77 -->
+    <!-- Index 78 -->
     <ScalarVariable name="lp.node[9].rz" valueReference="1092" description="torsional twist relative to the spool angle of lp node 9" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 78 -->
+    <!-- Index 79 -->
     <ScalarVariable name="lp.node[10].ux" valueReference="1100" description="lateral displacement x of lp node 10" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 79 -->
+    <!-- Index 80 -->
     <ScalarVariable name="lp.node[10].uy" valueReference="1101" description="lateral displacement y of lp node 10" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 80 -->
+    <!-- Index 81 -->
     <ScalarVariable name="lp.node[10].rz" valueReference="1102" description="torsional twist relative to the spool angle of lp node 10" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 81 -->
+    <!-- Index 82 -->
     <ScalarVariable name="lp.node[11].ux" valueReference="1110" description="lateral displacement x of lp node 11" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 82 -->
+    <!-- Index 83 -->
     <ScalarVariable name="lp.node[11].uy" valueReference="1111" description="lateral displacement y of lp node 11" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 83 -->
+    <!-- Index 84 -->
     <ScalarVariable name="lp.node[11].rz" valueReference="1112" description="torsional twist relative to the spool angle of lp node 11" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 84 -->
+    <!-- Index 85 -->
     <ScalarVariable name="lp.node[12].ux" valueReference="1120" description="lateral displacement x of lp node 12" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 85 -->
+    <!-- Index 86 -->
     <ScalarVariable name="lp.node[12].uy" valueReference="1121" description="lateral displacement y of lp node 12" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 86 -->
+    <!-- Index 87 -->
     <ScalarVariable name="lp.node[12].rz" valueReference="1122" description="torsional twist relative to the spool angle of lp node 12" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 87 -->
+    <!-- Index 88 -->
     <ScalarVariable name="lp.node[13].ux" valueReference="1130" description="lateral displacement x of lp node 13" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 88 -->
+    <!-- Index 89 -->
     <ScalarVariable name="lp.node[13].uy" valueReference="1131" description="lateral displacement y of lp node 13" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 89 -->
+    <!-- Index 90 -->
     <ScalarVariable name="lp.node[13].rz" valueReference="1132" description="torsional twist relative to the spool angle of lp node 13" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 90 -->
+    <!-- Index 91 -->
     <ScalarVariable name="lp.node[14].ux" valueReference="1140" description="lateral displacement x of lp node 14" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 91 -->
+    <!-- Index 92 -->
     <ScalarVariable name="lp.node[14].uy" valueReference="1141" description="lateral displacement y of lp node 14" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 92 -->
+    <!-- Index 93 -->
     <ScalarVariable name="lp.node[14].rz" valueReference="1142" description="torsional twist relative to the spool angle of lp node 14" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 93 -->
+    <!-- Index 94 -->
     <ScalarVariable name="hp.node[1].ux" valueReference="2010" description="lateral displacement x of hp node 1" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 94 -->
+    <!-- Index 95 -->
     <ScalarVariable name="hp.node[1].uy" valueReference="2011" description="lateral displacement y of hp node 1" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 95 -->
+    <!-- Index 96 -->
     <ScalarVariable name="hp.node[1].rz" valueReference="2012" description="torsional twist relative to the spool angle of hp node 1" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 96 -->
+    <!-- Index 97 -->
     <ScalarVariable name="hp.node[2].ux" valueReference="2020" description="lateral displacement x of hp node 2" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 97 -->
+    <!-- Index 98 -->
     <ScalarVariable name="hp.node[2].uy" valueReference="2021" description="lateral displacement y of hp node 2" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 98 -->
+    <!-- Index 99 -->
     <ScalarVariable name="hp.node[2].rz" valueReference="2022" description="torsional twist relative to the spool angle of hp node 2" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 99 -->
+    <!-- Index 100 -->
     <ScalarVariable name="hp.node[3].ux" valueReference="2030" description="lateral displacement x of hp node 3" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 100 -->
+    <!-- Index 101 -->
     <ScalarVariable name="hp.node[3].uy" valueReference="2031" description="lateral displacement y of hp node 3" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 101 -->
+    <!-- Index 102 -->
     <ScalarVariable name="hp.node[3].rz" valueReference="2032" description="torsional twist relative to the spool angle of hp node 3" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 102 -->
+    <!-- Index 103 -->
     <ScalarVariable name="hp.node[4].ux" valueReference="2040" description="lateral displacement x of hp node 4" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 103 -->
+    <!-- Index 104 -->
     <ScalarVariable name="hp.node[4].uy" valueReference="2041" description="lateral displacement y of hp node 4" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 104 -->
+    <!-- Index 105 -->
     <ScalarVariable name="hp.node[4].rz" valueReference="2042" description="torsional twist relative to the spool angle of hp node 4" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 105 -->
+    <!-- Index 106 -->
     <ScalarVariable name="hp.node[5].ux" valueReference="2050" description="lateral displacement x of hp node 5" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 106 -->
+    <!-- Index 107 -->
     <ScalarVariable name="hp.node[5].uy" valueReference="2051" description="lateral displacement y of hp node 5" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 107 -->
+    <!-- Index 108 -->
     <ScalarVariable name="hp.node[5].rz" valueReference="2052" description="torsional twist relative to the spool angle of hp node 5" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 108 -->
+    <!-- Index 109 -->
     <ScalarVariable name="hp.node[6].ux" valueReference="2060" description="lateral displacement x of hp node 6" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 109 -->
+    <!-- Index 110 -->
     <ScalarVariable name="hp.node[6].uy" valueReference="2061" description="lateral displacement y of hp node 6" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 110 -->
+    <!-- Index 111 -->
     <ScalarVariable name="hp.node[6].rz" valueReference="2062" description="torsional twist relative to the spool angle of hp node 6" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 111 -->
+    <!-- Index 112 -->
     <ScalarVariable name="hp.node[7].ux" valueReference="2070" description="lateral displacement x of hp node 7" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 112 -->
+    <!-- Index 113 -->
     <ScalarVariable name="hp.node[7].uy" valueReference="2071" description="lateral displacement y of hp node 7" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 113 -->
+    <!-- Index 114 -->
     <ScalarVariable name="hp.node[7].rz" valueReference="2072" description="torsional twist relative to the spool angle of hp node 7" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 114 -->
+    <!-- Index 115 -->
     <ScalarVariable name="casing.node[1].ux" valueReference="3010" description="casing node 1 displacement x" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 115 -->
+    <!-- Index 116 -->
     <ScalarVariable name="casing.node[1].uy" valueReference="3011" description="casing node 1 displacement y" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 116 -->
+    <!-- Index 117 -->
     <ScalarVariable name="casing.node[1].ax" valueReference="3013" description="casing node 1 acceleration x" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
-    <!-- Index 117 -->
+    <!-- Index 118 -->
     <ScalarVariable name="casing.node[1].ay" valueReference="3014" description="casing node 1 acceleration y" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
-    <!-- Index 118 -->
+    <!-- Index 119 -->
     <ScalarVariable name="casing.node[2].ux" valueReference="3020" description="casing node 2 displacement x" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 119 -->
+    <!-- Index 120 -->
     <ScalarVariable name="casing.node[2].uy" valueReference="3021" description="casing node 2 displacement y" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 120 -->
+    <!-- Index 121 -->
     <ScalarVariable name="casing.node[2].ax" valueReference="3023" description="casing node 2 acceleration x" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
-    <!-- Index 121 -->
+    <!-- Index 122 -->
     <ScalarVariable name="casing.node[2].ay" valueReference="3024" description="casing node 2 acceleration y" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
-    <!-- Index 122 -->
+    <!-- Index 123 -->
     <ScalarVariable name="casing.node[3].ux" valueReference="3030" description="casing node 3 displacement x" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 123 -->
+    <!-- Index 124 -->
     <ScalarVariable name="casing.node[3].uy" valueReference="3031" description="casing node 3 displacement y" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 124 -->
+    <!-- Index 125 -->
     <ScalarVariable name="casing.node[3].ax" valueReference="3033" description="casing node 3 acceleration x" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
-    <!-- Index 125 -->
+    <!-- Index 126 -->
     <ScalarVariable name="casing.node[3].ay" valueReference="3034" description="casing node 3 acceleration y" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
-    <!-- Index 126 -->
+    <!-- Index 127 -->
     <ScalarVariable name="casing.node[4].ux" valueReference="3040" description="casing node 4 displacement x" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 127 -->
+    <!-- Index 128 -->
     <ScalarVariable name="casing.node[4].uy" valueReference="3041" description="casing node 4 displacement y" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 128 -->
+    <!-- Index 129 -->
     <ScalarVariable name="casing.node[4].ax" valueReference="3043" description="casing node 4 acceleration x" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
-    <!-- Index 129 -->
+    <!-- Index 130 -->
     <ScalarVariable name="casing.node[4].ay" valueReference="3044" description="casing node 4 acceleration y" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
-    <!-- Index 130 -->
+    <!-- Index 131 -->
     <ScalarVariable name="casing.node[5].ux" valueReference="3050" description="casing node 5 displacement x" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 131 -->
+    <!-- Index 132 -->
     <ScalarVariable name="casing.node[5].uy" valueReference="3051" description="casing node 5 displacement y" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 132 -->
+    <!-- Index 133 -->
     <ScalarVariable name="casing.node[5].ax" valueReference="3053" description="casing node 5 acceleration x" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
-    <!-- Index 133 -->
+    <!-- Index 134 -->
     <ScalarVariable name="casing.node[5].ay" valueReference="3054" description="casing node 5 acceleration y" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
-    <!-- Index 134 -->
+    <!-- Index 135 -->
     <ScalarVariable name="casing.node[6].ux" valueReference="3060" description="casing node 6 displacement x" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 135 -->
+    <!-- Index 136 -->
     <ScalarVariable name="casing.node[6].uy" valueReference="3061" description="casing node 6 displacement y" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 136 -->
+    <!-- Index 137 -->
     <ScalarVariable name="casing.node[6].ax" valueReference="3063" description="casing node 6 acceleration x" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
-    <!-- Index 137 -->
+    <!-- Index 138 -->
     <ScalarVariable name="casing.node[6].ay" valueReference="3064" description="casing node 6 acceleration y" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
-    <!-- Index 138 -->
+    <!-- Index 139 -->
     <ScalarVariable name="casing.node[7].ux" valueReference="3070" description="casing node 7 displacement x" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 139 -->
+    <!-- Index 140 -->
     <ScalarVariable name="casing.node[7].uy" valueReference="3071" description="casing node 7 displacement y" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 140 -->
+    <!-- Index 141 -->
     <ScalarVariable name="casing.node[7].ax" valueReference="3073" description="casing node 7 acceleration x" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
-    <!-- Index 141 -->
+    <!-- Index 142 -->
     <ScalarVariable name="casing.node[7].ay" valueReference="3074" description="casing node 7 acceleration y" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
-    <!-- Index 142 -->
+    <!-- Index 143 -->
     <ScalarVariable name="casing.node[8].ux" valueReference="3080" description="casing node 8 displacement x" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 143 -->
+    <!-- Index 144 -->
     <ScalarVariable name="casing.node[8].uy" valueReference="3081" description="casing node 8 displacement y" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 144 -->
+    <!-- Index 145 -->
     <ScalarVariable name="casing.node[8].ax" valueReference="3083" description="casing node 8 acceleration x" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
-    <!-- Index 145 -->
+    <!-- Index 146 -->
     <ScalarVariable name="casing.node[8].ay" valueReference="3084" description="casing node 8 acceleration y" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
-    <!-- Index 146 -->
+    <!-- Index 147 -->
     <ScalarVariable name="casing.node[9].ux" valueReference="3090" description="casing node 9 displacement x" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 147 -->
+    <!-- Index 148 -->
     <ScalarVariable name="casing.node[9].uy" valueReference="3091" description="casing node 9 displacement y" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 148 -->
+    <!-- Index 149 -->
     <ScalarVariable name="casing.node[9].ax" valueReference="3093" description="casing node 9 acceleration x" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
-    <!-- Index 149 -->
+    <!-- Index 150 -->
     <ScalarVariable name="casing.node[9].ay" valueReference="3094" description="casing node 9 acceleration y" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
-    <!-- Index 150 -->
+    <!-- Index 151 -->
     <ScalarVariable name="casing.node[10].ux" valueReference="3100" description="casing node 10 displacement x" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 151 -->
+    <!-- Index 152 -->
     <ScalarVariable name="casing.node[10].uy" valueReference="3101" description="casing node 10 displacement y" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 152 -->
+    <!-- Index 153 -->
     <ScalarVariable name="casing.node[10].ax" valueReference="3103" description="casing node 10 acceleration x" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
-    <!-- Index 153 -->
+    <!-- Index 154 -->
     <ScalarVariable name="casing.node[10].ay" valueReference="3104" description="casing node 10 acceleration y" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
-    <!-- Index 154 -->
+    <!-- Index 155 -->
     <ScalarVariable name="casing.node[11].ux" valueReference="3110" description="casing node 11 displacement x" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 155 -->
+    <!-- Index 156 -->
     <ScalarVariable name="casing.node[11].uy" valueReference="3111" description="casing node 11 displacement y" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 156 -->
+    <!-- Index 157 -->
     <ScalarVariable name="casing.node[11].ax" valueReference="3113" description="casing node 11 acceleration x" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
-    <!-- Index 157 -->
+    <!-- Index 158 -->
     <ScalarVariable name="casing.node[11].ay" valueReference="3114" description="casing node 11 acceleration y" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
-    <!-- Index 158 -->
+    <!-- Index 159 -->
     <ScalarVariable name="casing.node[12].ux" valueReference="3120" description="casing node 12 displacement x" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 159 -->
+    <!-- Index 160 -->
     <ScalarVariable name="casing.node[12].uy" valueReference="3121" description="casing node 12 displacement y" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 160 -->
+    <!-- Index 161 -->
     <ScalarVariable name="casing.node[12].ax" valueReference="3123" description="casing node 12 acceleration x" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
-    <!-- Index 161 -->
+    <!-- Index 162 -->
     <ScalarVariable name="casing.node[12].ay" valueReference="3124" description="casing node 12 acceleration y" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
-    <!-- Index 162 -->
+    <!-- Index 163 -->
     <ScalarVariable name="casing.node[13].ux" valueReference="3130" description="casing node 13 displacement x" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 163 -->
+    <!-- Index 164 -->
     <ScalarVariable name="casing.node[13].uy" valueReference="3131" description="casing node 13 displacement y" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 164 -->
+    <!-- Index 165 -->
     <ScalarVariable name="casing.node[13].ax" valueReference="3133" description="casing node 13 acceleration x" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
-    <!-- Index 165 -->
+    <!-- Index 166 -->
     <ScalarVariable name="casing.node[13].ay" valueReference="3134" description="casing node 13 acceleration y" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
-    <!-- Index 166 -->
+    <!-- Index 167 -->
     <ScalarVariable name="casing.node[14].ux" valueReference="3140" description="casing node 14 displacement x" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 167 -->
+    <!-- Index 168 -->
     <ScalarVariable name="casing.node[14].uy" valueReference="3141" description="casing node 14 displacement y" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 168 -->
+    <!-- Index 169 -->
     <ScalarVariable name="casing.node[14].ax" valueReference="3143" description="casing node 14 acceleration x" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
-    <!-- Index 169 -->
+    <!-- Index 170 -->
     <ScalarVariable name="casing.node[14].ay" valueReference="3144" description="casing node 14 acceleration y" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
-    <!-- Index 170 -->
+    <!-- Index 171 -->
     <ScalarVariable name="casing.node[15].ux" valueReference="3150" description="casing node 15 displacement x" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 171 -->
+    <!-- Index 172 -->
     <ScalarVariable name="casing.node[15].uy" valueReference="3151" description="casing node 15 displacement y" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 172 -->
+    <!-- Index 173 -->
     <ScalarVariable name="casing.node[15].ax" valueReference="3153" description="casing node 15 acceleration x" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
-    <!-- Index 173 -->
+    <!-- Index 174 -->
     <ScalarVariable name="casing.node[15].ay" valueReference="3154" description="casing node 15 acceleration y" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
-    <!-- Index 174 -->
+    <!-- Index 175 -->
     <ScalarVariable name="casing.node[16].ux" valueReference="3160" description="casing node 16 displacement x" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 175 -->
+    <!-- Index 176 -->
     <ScalarVariable name="casing.node[16].uy" valueReference="3161" description="casing node 16 displacement y" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 176 -->
+    <!-- Index 177 -->
     <ScalarVariable name="casing.node[16].ax" valueReference="3163" description="casing node 16 acceleration x" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
-    <!-- Index 177 -->
+    <!-- Index 178 -->
     <ScalarVariable name="casing.node[16].ay" valueReference="3164" description="casing node 16 acceleration y" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
-    <!-- Index 178 -->
+    <!-- Index 179 -->
     <ScalarVariable name="disc[1].ux" valueReference="4010" description="disc 1 ux" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 179 -->
+    <!-- Index 180 -->
     <ScalarVariable name="disc[1].uy" valueReference="4011" description="disc 1 uy" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 180 -->
+    <!-- Index 181 -->
     <ScalarVariable name="disc[1].rz" valueReference="4012" description="disc 1 rz" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 181 -->
+    <!-- Index 182 -->
     <ScalarVariable name="disc[1].unbalance_torque" valueReference="4015" description="unbalance torque on disc 1 about +z, T_z = U x&apos;&apos; sin psi - U y&apos;&apos; cos psi; 0 without model.unbalance_coupling" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 182 -->
+    <!-- Index 183 -->
     <ScalarVariable name="disc[2].ux" valueReference="4020" description="disc 2 ux" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 183 -->
+    <!-- Index 184 -->
     <ScalarVariable name="disc[2].uy" valueReference="4021" description="disc 2 uy" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 184 -->
+    <!-- Index 185 -->
     <ScalarVariable name="disc[2].rz" valueReference="4022" description="disc 2 rz" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 185 -->
+    <!-- Index 186 -->
     <ScalarVariable name="disc[2].unbalance_torque" valueReference="4025" description="unbalance torque on disc 2 about +z, T_z = U x&apos;&apos; sin psi - U y&apos;&apos; cos psi; 0 without model.unbalance_coupling" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 186 -->
+    <!-- Index 187 -->
     <ScalarVariable name="disc[3].ux" valueReference="4030" description="disc 3 ux" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 187 -->
+    <!-- Index 188 -->
     <ScalarVariable name="disc[3].uy" valueReference="4031" description="disc 3 uy" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 188 -->
+    <!-- Index 189 -->
     <ScalarVariable name="disc[3].rz" valueReference="4032" description="disc 3 rz" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 189 -->
+    <!-- Index 190 -->
     <ScalarVariable name="disc[3].unbalance_torque" valueReference="4035" description="unbalance torque on disc 3 about +z, T_z = U x&apos;&apos; sin psi - U y&apos;&apos; cos psi; 0 without model.unbalance_coupling" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 190 -->
+    <!-- Index 191 -->
     <ScalarVariable name="disc[4].ux" valueReference="4040" description="disc 4 ux" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 191 -->
+    <!-- Index 192 -->
     <ScalarVariable name="disc[4].uy" valueReference="4041" description="disc 4 uy" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 192 -->
+    <!-- Index 193 -->
     <ScalarVariable name="disc[4].rz" valueReference="4042" description="disc 4 rz" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 193 -->
+    <!-- Index 194 -->
     <ScalarVariable name="disc[4].unbalance_torque" valueReference="4045" description="unbalance torque on disc 4 about +z, T_z = U x&apos;&apos; sin psi - U y&apos;&apos; cos psi; 0 without model.unbalance_coupling" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 194 -->
+    <!-- Index 195 -->
     <ScalarVariable name="rub.penetration" valueReference="5000" description="penetration delta = xi - e - c (0 out of contact)" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- Index 195 -->
+    <!-- Index 196 -->
     <ScalarVariable name="rub.normal_force" valueReference="5001" description="normal rub force F_N = k_r delta" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 196 -->
+    <!-- Index 197 -->
     <ScalarVariable name="rub.friction_force" valueReference="5002" description="friction force F_T = mu F_N s(v_s), signed like the sliding velocity" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 197 -->
+    <!-- Index 198 -->
     <ScalarVariable name="rub.disc_fx" valueReference="5003" description="rub force on disc 1, x" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 198 -->
+    <!-- Index 199 -->
     <ScalarVariable name="rub.disc_fy" valueReference="5004" description="rub force on disc 1, y" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 199 -->
+    <!-- Index 200 -->
     <ScalarVariable name="rub.contact" valueReference="5005" description="disc 1 touches the casing" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- Index 200 -->
+    <!-- Index 201 -->
     <ScalarVariable name="rub.sliding_velocity" valueReference="5006" description="sliding velocity of the disc rim on the casing" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- Index 201 -->
+    <!-- Index 202 -->
     <ScalarVariable name="bearing[1].fx" valueReference="6010" description="load carried by bearing 1, x: K (u_a - u_b) + C (v_a - v_b)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 202 -->
+    <!-- Index 203 -->
     <ScalarVariable name="bearing[1].fy" valueReference="6011" description="load carried by bearing 1, y: K (u_a - u_b) + C (v_a - v_b)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 203 -->
+    <!-- Index 204 -->
     <ScalarVariable name="bearing[2].fx" valueReference="6020" description="load carried by bearing 2, x: K (u_a - u_b) + C (v_a - v_b)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 204 -->
+    <!-- Index 205 -->
     <ScalarVariable name="bearing[2].fy" valueReference="6021" description="load carried by bearing 2, y: K (u_a - u_b) + C (v_a - v_b)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 205 -->
+    <!-- Index 206 -->
     <ScalarVariable name="bearing[3].fx" valueReference="6030" description="load carried by bearing 3, x: K (u_a - u_b) + C (v_a - v_b)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 206 -->
+    <!-- Index 207 -->
     <ScalarVariable name="bearing[3].fy" valueReference="6031" description="load carried by bearing 3, y: K (u_a - u_b) + C (v_a - v_b)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 207 -->
+    <!-- Index 208 -->
     <ScalarVariable name="bearing[4].fx" valueReference="6040" description="load carried by bearing 4, x: K (u_a - u_b) + C (v_a - v_b)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 208 -->
+    <!-- Index 209 -->
     <ScalarVariable name="bearing[4].fy" valueReference="6041" description="load carried by bearing 4, y: K (u_a - u_b) + C (v_a - v_b)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 209 -->
+    <!-- Index 210 -->
     <ScalarVariable name="bearing[5].fx" valueReference="6050" description="load carried by bearing 5, x: K (u_a - u_b) + C (v_a - v_b)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 210 -->
+    <!-- Index 211 -->
     <ScalarVariable name="bearing[5].fy" valueReference="6051" description="load carried by bearing 5, y: K (u_a - u_b) + C (v_a - v_b)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 211 -->
+    <!-- Index 212 -->
     <ScalarVariable name="bearing[6].fx" valueReference="6060" description="load carried by bearing 6, x: K (u_a - u_b) + C (v_a - v_b)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 212 -->
+    <!-- Index 213 -->
     <ScalarVariable name="bearing[6].fy" valueReference="6061" description="load carried by bearing 6, y: K (u_a - u_b) + C (v_a - v_b)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 213 -->
+    <!-- Index 214 -->
     <ScalarVariable name="lp.rub_torque" valueReference="5100" description="rub torque about +z on the lp rotor (negative opposes positive spin)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 214 -->
+    <!-- Index 215 -->
     <ScalarVariable name="hp.rub_torque" valueReference="5101" description="rub torque about +z on the hp rotor (negative opposes positive spin)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 215 -->
+    <!-- Index 216 -->
     <ScalarVariable name="lp.drive_torque" valueReference="5110" description="reaction torque of the lp drive clamp about +z (0 for free-free torsion)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 216 -->
+    <!-- Index 217 -->
     <ScalarVariable name="hp.drive_torque" valueReference="5111" description="reaction torque of the hp drive clamp about +z (0 for free-free torsion)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 217 -->
+    <!-- Index 218 -->
     <ScalarVariable name="lp.angle" valueReference="5120" description="lp spool angle, the integral of its speed" causality="output" variability="continuous">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- Index 218 -->
+    <!-- Index 219 -->
     <ScalarVariable name="hp.angle" valueReference="5121" description="hp spool angle, the integral of its speed" causality="output" variability="continuous">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- Index 219 -->
+    <!-- Index 220 -->
     <ScalarVariable name="model.vibration_energy" valueReference="5200" description="kinetic plus strain energy of the vibration, v^T M v / 2 + u^T K u / 2" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- Index 220 -->
+    <!-- Index 221 -->
     <ScalarVariable name="model.damping_power" valueReference="5201" description="power dissipated by all damping, v^T C v" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="51" dependencies=""/>
       <Unknown index="52" dependencies=""/>
       <Unknown index="53" dependencies=""/>
       <Unknown index="54" dependencies=""/>
@@ -1129,9 +1132,9 @@
       <Unknown index="218" dependencies=""/>
       <Unknown index="219" dependencies=""/>
       <Unknown index="220" dependencies=""/>
+      <Unknown index="221" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="51"/>
       <Unknown index="52"/>
       <Unknown index="53"/>
       <Unknown index="54"/>
@@ -1301,6 +1304,7 @@
       <Unknown index="218"/>
       <Unknown index="219"/>
       <Unknown index="220"/>
+      <Unknown index="221"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

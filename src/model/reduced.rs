@@ -99,8 +99,14 @@ pub struct Reduction {
 }
 
 /// The DOFs the reduced model keeps physical: every disc's ux, uy, rz (the unbalance
-/// coupling's DOFs; the rub disc's are also the rub's) and the rub casing node's ux, uy, in
-/// that order, in the free numbering; constrained ones are left out.
+/// coupling's DOFs; the rub disc's are also the rub's), the rub casing node's ux, uy and the
+/// ux, uy of both ends of every bearing, in that order (each once), in the free numbering;
+/// constrained ones are left out.
+///
+/// The bearings' ends are kept because their dampers are lumped: in the default geometry's
+/// Table 2 case (b1 carries 6000 N s/m), leaving them to the fixed-interface modes takes more
+/// than 100 of the 155 interior modes to bring the rub's spectrum lines within 0.5 % of the
+/// full model; with them on the boundary, 20 modes do.
 pub fn boundary_dofs(model: &Model) -> Vec<usize> {
     let l = &model.layout;
     let mut out: Vec<usize> = Vec::new();
@@ -119,6 +125,16 @@ pub fn boundary_dofs(model: &Model) -> Vec<usize> {
     if let Some(r) = model.rub {
         for dof in [Dof::Ux, Dof::Uy] {
             add(l.free_dof(Structure::Casing, r.casing_node, dof));
+        }
+    }
+    // Both ends of every bearing: the structures' interfaces, where the lumped bearing
+    // dampers act (undamped fixed-interface modes represent a lumped damper inside them
+    // poorly).
+    for b in &model.bearings {
+        for (s, node) in [Some(b.a), b.b].into_iter().flatten() {
+            for dof in [Dof::Ux, Dof::Uy] {
+                add(l.free_dof(s, node, dof));
+            }
         }
     }
     out
@@ -288,8 +304,21 @@ mod tests {
     fn boundary_holds_discs_and_the_rub_casing_node() {
         let model = Model::default_model();
         let b = boundary_dofs(&model);
-        // Four discs' ux, uy (rz of the clamped turbine discs left out), two rz, two casing.
-        assert_eq!(b.len(), 4 * 2 + 2 + 2, "{b:?}");
+        // Four discs' ux, uy (rz of the clamped turbine discs left out), two rz, two casing,
+        // then the bearings' ends not among them.
+        let l = &model.layout;
+        for bearing in &model.bearings {
+            for (s, node) in [Some(bearing.a), bearing.b].into_iter().flatten() {
+                for dof in [Dof::Ux, Dof::Uy] {
+                    assert!(b.contains(&l.free_dof(s, node, dof).unwrap()));
+                }
+            }
+        }
+        let mut unique = b.clone();
+        unique.sort_unstable();
+        unique.dedup();
+        assert_eq!(unique.len(), b.len());
+        assert_eq!(b.len(), 26, "{b:?}");
         let r = model.rub.unwrap();
         let d = &model.discs[r.disc];
         assert_eq!(

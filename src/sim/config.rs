@@ -28,6 +28,9 @@ pub struct SimConfig {
     /// Relative speed change beyond which the effective matrix is refactorised (below it the
     /// gyroscopic difference is a lagged correction force, see [`crate::solver`]).
     pub refactor_relative: f64,
+    /// Fixed-interface modes of the Craig-Bampton reduced model the integrator steps; 0 is
+    /// the full model ([`crate::model::reduced`]).
+    pub modes: usize,
 }
 
 impl SimConfig {
@@ -42,6 +45,7 @@ impl SimConfig {
             rub_enabled: true,
             unbalance_coupling: true,
             refactor_relative: REFACTOR_RELATIVE,
+            modes: 0,
         }
     }
 }

@@ -4,9 +4,11 @@
 use std::fmt;
 
 use super::config::MAX_SUBSTEPS;
+use super::inputs::RubSettings;
 use super::limits::MIN_STEP;
 use crate::contact::{PENETRATION_LIMIT_FACTOR, PENETRATION_LIMIT_FLOOR};
-use crate::model::{Dof, ModelError, Structure};
+use crate::model::{Dof, Model, ModelError, Reduction, Structure};
+use crate::solver::{FactorError, StepError};
 
 #[derive(Debug, Clone, PartialEq)]
 pub enum SimError {
@@ -175,5 +177,68 @@ pub fn time(x: f64) -> String {
         format!("{rounded}")
     } else {
         format!("{rounded:e}")
+    }
+}
+
+/// A refused step (or a failed factorisation at the build) as a simulation error at time t.
+pub(super) fn step_error(
+    model: &Model,
+    reduction: Option<&Reduction>,
+    rub: &RubSettings,
+    e: StepError,
+    t: f64,
+) -> SimError {
+    match e {
+        StepError::Factor(f) => singular(model, reduction, f),
+        StepError::Newton {
+            iterations,
+            residual,
+        } => SimError::NewtonDiverged {
+            t,
+            iterations,
+            residual,
+        },
+        // The rub is the only nonlinear element.
+        StepError::OutOfRange { range, .. } => SimError::Penetration {
+            t,
+            penetration: range.value,
+            clearance: rub.law.clearance,
+            stiffness: rub.law.stiffness,
+        },
+        StepError::Diverged { max_displacement } => SimError::Diverged {
+            t,
+            max_displacement,
+        },
+        StepError::BadElement { element } => SimError::BadState(format!(
+            "nonlinear element {element} does not fit the model"
+        )),
+    }
+}
+
+/// A failed factorisation, with the failing pivot's structure, node and DOF (in the reduced
+/// model, the DOF of a boundary coordinate; a modal one names none).
+fn singular(model: &Model, reduction: Option<&Reduction>, e: FactorError) -> SimError {
+    match e {
+        FactorError::Pivot {
+            h,
+            pivot,
+            dof,
+            value,
+            ..
+        } => match reduction
+            .map_or(Some(dof), |r| r.boundary.get(dof).copied())
+            .and_then(|free| model.layout.describe_free(free))
+        {
+            Some((structure, node, dof)) => SimError::SingularPivot {
+                h,
+                pivot,
+                structure,
+                node,
+                dof,
+                value,
+            },
+            None => SimError::Singular { h },
+        },
+        FactorError::NotFinite { h } => SimError::Singular { h },
     }
 }

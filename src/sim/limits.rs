@@ -22,3 +22,7 @@ pub const DEFAULT_STEP: f64 = 1e-4;
 /// second-order accurate (Hilber, Hughes and Taylor 1977); 0 is Newmark's average acceleration.
 pub const HHT_ALPHA_MIN: f64 = -1.0 / 3.0;
 pub const HHT_ALPHA_MAX: f64 = 0.0;
+
+/// Most fixed-interface modes of the reduced model (`solver.modes`); the default geometry has
+/// about 150 interior DOFs, and a few dozen modes reproduce its response below 200 Hz.
+pub const MAX_MODES: usize = 200;

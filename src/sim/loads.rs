@@ -117,8 +117,11 @@ pub(super) fn load_columns(model: &Model, coupled: bool) -> (Mat<f64>, Option<Ru
 }
 
 /// The unbalance coupling element for every disc of the model (amounts zero until set), its
-/// load columns first.
-pub(super) fn unbalance_element(model: &Model) -> UnbalanceElement {
+/// load columns first; `coordinate` maps a free DOF to the integrator's numbering.
+pub(super) fn unbalance_element(
+    model: &Model,
+    coordinate: impl Fn(usize) -> Option<usize>,
+) -> UnbalanceElement {
     let l = &model.layout;
     let discs = model
         .discs
@@ -132,7 +135,10 @@ pub(super) fn unbalance_element(model: &Model) -> UnbalanceElement {
     let dofs = model
         .discs
         .iter()
-        .flat_map(|d| [Dof::Ux, Dof::Uy, Dof::Rz].map(|c| l.free_dof(d.structure, d.node, c)))
+        .flat_map(|d| {
+            [Dof::Ux, Dof::Uy, Dof::Rz]
+                .map(|c| l.free_dof(d.structure, d.node, c).and_then(&coordinate))
+        })
         .collect();
     UnbalanceElement::new(discs, dofs, 0)
 }

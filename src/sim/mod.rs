@@ -23,8 +23,13 @@ mod inputs;
 pub mod limits;
 mod loads;
 mod outputs;
+mod reduced;
 mod snapshot;
 mod state;
+#[cfg(test)]
+mod tests;
+
+use std::cell::RefCell;
 
 use faer::linalg::matmul::matmul;
 use faer::{Accum, Mat, Par, Side};
@@ -32,14 +37,15 @@ use faer::{Accum, Mat, Par, Side};
 use crate::analysis::modal::Speeds;
 use crate::analysis::response::unbalance_response;
 use crate::contact::{RubElement, RubLaw, RubState};
-use crate::model::{Dof, Model, ModelOptions, TorsionBc};
+use crate::model::{Dof, Model, ModelOptions, Reduction, TorsionBc};
 use crate::solver::{
-    ElementContext, FactorError, Hht, Integrator, LinearSystem, NonlinearElement, Settings, Step,
-    StepError,
+    ElementContext, Hht, Integrator, LinearSystem, NonlinearElement, Settings, Step, StepState,
 };
 use crate::unbalance::UnbalanceElement;
+use error::step_error;
 use inputs::{Inputs, SPEED_NAMES, check_rub_law, check_speed};
 use loads::{RubDofs, rotor_index};
+use reduced::{Motion, Need, Recovery, with_motion};
 use state::State;
 
 pub use crate::contact::{PENETRATION_LIMIT_FACTOR, PENETRATION_LIMIT_FLOOR};
@@ -60,6 +66,11 @@ const RESTART_PASSES: usize = 20;
 pub struct Simulation {
     model: Model,
     config: SimConfig,
+    /// The reduced model with `solver.modes` > 0; the integrator then steps its coordinates.
+    reduction: Option<Reduction>,
+    /// The full motion recovered from the reduced state, when an output asks for it.
+    recovery: RefCell<Recovery>,
+    /// The load columns of the stepped system (`T^T B` when reduced).
     b: Mat<f64>,
     rub_dofs: Option<RubDofs>,
     rub: RubSettings,
@@ -73,7 +84,7 @@ pub struct Simulation {
     integrator: Integrator,
     /// Each rotor's clamped drive DOF in the full numbering (for its reaction).
     clamps: [Option<usize>; 2],
-    /// M^-1, to restart the accelerations when the inputs jump.
+    /// M^-1 of the stepped system, to restart the accelerations when the inputs jump.
     m_inv: Mat<f64>,
     /// `M^-1 B` in the coupling's columns, to restart the accelerations with its forces.
     m_inv_b: Mat<f64>,
@@ -85,15 +96,30 @@ pub struct Simulation {
     inputs_changed: bool,
 }
 
-/// The model's matrices and the load columns as the integrator's linear system.
-fn linear_system<'a>(model: &'a Model, b: &'a Mat<f64>) -> LinearSystem<'a> {
-    LinearSystem {
-        m: &model.m,
-        k: &model.k,
-        c: &model.c,
-        g_lp: &model.g_lp,
-        g_hp: &model.g_hp,
-        b,
+/// The model's matrices, or the reduced model's, and the load columns as the integrator's
+/// linear system.
+fn linear_system<'a>(
+    model: &'a Model,
+    reduction: Option<&'a Reduction>,
+    b: &'a Mat<f64>,
+) -> LinearSystem<'a> {
+    match reduction {
+        None => LinearSystem {
+            m: &model.m,
+            k: &model.k,
+            c: &model.c,
+            g_lp: &model.g_lp,
+            g_hp: &model.g_hp,
+            b,
+        },
+        Some(r) => LinearSystem {
+            m: &r.m,
+            k: &r.k,
+            c: &r.c,
+            g_lp: &r.g_lp,
+            g_hp: &r.g_hp,
+            b,
+        },
     }
 }
 
@@ -140,9 +166,23 @@ impl Simulation {
                 reason: "must lie in [-1/3, 0]".into(),
             });
         }
-        let n = model.n();
+        let reduction = reduced::build(&model, config.modes)?;
+        let coordinate = |i: usize| match &reduction {
+            None => Some(i),
+            Some(r) => r.coordinate(i),
+        };
+        let n = reduction.as_ref().map_or(model.n(), Reduction::n);
         let coupled = config.unbalance_coupling;
-        let (b, rub_dofs) = loads::load_columns(&model, coupled);
+        let (b, mut rub_dofs) = loads::load_columns(&model, coupled);
+        let b = match &reduction {
+            None => b,
+            Some(r) => r.project_columns(&b),
+        };
+        if let Some(rd) = &mut rub_dofs {
+            for d in &mut rd.at.dofs {
+                *d = d.and_then(coordinate);
+            }
+        }
         let m_cols = b.ncols();
         let law = config.geometry.rub.as_ref().map(|r| RubLaw {
             stiffness: r.stiffness_N_per_m,
@@ -190,21 +230,27 @@ impl Simulation {
         }
         // The integrator's buffers are sized for every element, acting or not.
         let sizing = rub_dofs.as_ref().map(|rd| RubElement::new(rub.law, rd.at));
-        let unbalance = coupled.then(|| loads::unbalance_element(&model));
+        let unbalance = coupled.then(|| loads::unbalance_element(&model, coordinate));
         let mut elements: Vec<&dyn NonlinearElement> =
             sizing.iter().map(|e| e as &dyn NonlinearElement).collect();
         if let Some(u) = &unbalance {
             elements.push(u);
         }
         let integrator = Integrator::new(
-            &linear_system(&model, &b),
+            &linear_system(&model, reduction.as_ref(), &b),
             settings,
             config.step,
             inputs.speed,
             &elements,
         )
-        .map_err(|e| step_error(&model, &rub, e, t0))?;
+        .map_err(|e| step_error(&model, reduction.as_ref(), &rub, e, t0))?;
+        let recovery = RefCell::new(match &reduction {
+            Some(_) => Recovery::new(model.n()),
+            None => Recovery::default(),
+        });
         let mut sim = Simulation {
+            reduction,
+            recovery,
             b,
             rub_dofs,
             rub,
@@ -239,6 +285,8 @@ impl Simulation {
         x.u.fill(0.0);
         x.v.fill(0.0);
         if self.config.start_steady {
+            let mut full = StepState::rest(n, 0);
+            let x = &mut full;
             let speeds = Speeds {
                 lp: self.state.omega[0],
                 hp: self.state.omega[1],
@@ -256,10 +304,24 @@ impl Simulation {
                 x.u[(i, 0)] = xl.re + xh.re;
                 x.v[(i, 0)] = -(r.lp.omega * xl.im + r.hp.omega * xh.im);
             }
+            match &self.reduction {
+                None => {
+                    self.state.x.u = full.u;
+                    self.state.x.v = full.v;
+                }
+                Some(r) => reduced::coordinates(
+                    r,
+                    full.u.col_as_slice(0),
+                    full.v.col_as_slice(0),
+                    &mut self.state.x,
+                ),
+            }
         }
-        let llt = self
-            .model
-            .m
+        let m = match &self.reduction {
+            None => &self.model.m,
+            Some(r) => &r.m,
+        };
+        let llt = m
             .llt(Side::Lower)
             .map_err(|_| SimError::BadState("mass matrix not positive definite".into()))?;
         self.m_inv = faer::linalg::solvers::DenseSolveCore::inverse(&llt);
@@ -385,12 +447,13 @@ impl Simulation {
         };
         self.integrator
             .step(
-                &linear_system(&self.model, &self.b),
+                &linear_system(&self.model, self.reduction.as_ref(), &self.b),
                 &mut self.state.x,
                 &step,
                 elements,
             )
-            .map_err(|e| step_error(&self.model, &self.rub, e, t1))?;
+            .map_err(|e| step_error(&self.model, self.reduction.as_ref(), &self.rub, e, t1))?;
+        self.recovery.get_mut().stale();
         self.state.t = t1;
         self.state.phi = phi1;
         self.state.omega = omega1;
@@ -431,7 +494,7 @@ impl Simulation {
             self.state.rub = g;
         }
         let x = &self.state.x;
-        let m = &self.model;
+        let m = linear_system(&self.model, self.reduction.as_ref(), &self.b);
         matmul(
             self.r0.as_mut(),
             Accum::Replace,
@@ -441,10 +504,10 @@ impl Simulation {
             Par::Seq,
         );
         for (a, y, scale) in [
-            (&m.c, &x.v, -1.0),
-            (&m.g_lp, &x.v, -omega0[0]),
-            (&m.g_hp, &x.v, -omega0[1]),
-            (&m.k, &x.u, -1.0),
+            (m.c, &x.v, -1.0),
+            (m.g_lp, &x.v, -omega0[0]),
+            (m.g_hp, &x.v, -omega0[1]),
+            (m.k, &x.u, -1.0),
         ] {
             matmul(
                 self.r0.as_mut(),
@@ -464,6 +527,7 @@ impl Simulation {
             Par::Seq,
         );
         self.restart_coupling(&now);
+        self.recovery.get_mut().stale();
         self.inputs_changed = false;
         Ok(())
     }
@@ -522,6 +586,22 @@ impl Simulation {
     /// The assembled model.
     pub fn model(&self) -> &Model {
         &self.model
+    }
+
+    /// The reduced model the integrator steps (`solver.modes` > 0), `None` for the full model.
+    pub fn reduction(&self) -> Option<&Reduction> {
+        self.reduction.as_ref()
+    }
+
+    /// Call `f` with the full motion, recovering what `need` asks for in the reduced model.
+    fn motion<R>(&self, need: Need, f: impl FnOnce(&Motion<'_>) -> R) -> R {
+        with_motion(
+            self.reduction.as_ref(),
+            &self.recovery,
+            &self.state.x,
+            need,
+            f,
+        )
     }
 
     /// The configuration the simulation was built with.
@@ -594,7 +674,13 @@ impl Simulation {
     /// Free DOF value of u, v or a (`which` 0, 1, 2) at a node, 0 where the DOF does not exist or
     /// is constrained. Casing nodes of the point-mass variant all read the point mass.
     pub fn node_value(&self, s: Structure, node: usize, dof: Dof, which: usize) -> f64 {
-        outputs::node_value(&self.model, &self.state, s, node, dof, which)
+        let mut need = [false; 3];
+        if let Some(w) = need.get_mut(which) {
+            *w = true;
+        }
+        self.motion(need, |x| {
+            outputs::node_value(&self.model, x, s, node, dof, which)
+        })
     }
 
     /// The rub pair's current state (zero forces when out of contact or disabled).
@@ -609,7 +695,9 @@ impl Simulation {
 
     /// The reaction torque of the drive clamp of a rotor (N m about +z), 0 for free-free torsion.
     pub fn drive_torque(&self, rotor: Structure) -> f64 {
-        let r = outputs::drive_torque(&self.model, &self.clamps, &self.state, rotor);
+        let r = self.motion(reduced::UVA, |x| {
+            outputs::drive_torque(&self.model, &self.clamps, x, rotor)
+        });
         // The clamp also balances the unbalance torque of a disc on the clamped twist.
         self.clamped_discs
             .iter()
@@ -635,13 +723,13 @@ impl Simulation {
 
     /// Power dissipated by all damping, `v^T C v` (W): bearings, Rayleigh and torsion.
     pub fn damping_power(&self) -> f64 {
-        outputs::damping_power(&self.model, &self.state)
+        self.motion(reduced::V, |x| outputs::damping_power(&self.model, x))
     }
 
     /// Load carried by bearing j: `K (u_a - u_b) + C (v_a - v_b)` (N), the force end a exerts on
     /// end b (on the ground for a bearing to ground).
     pub fn bearing_force(&self, j: usize) -> [f64; 2] {
-        outputs::bearing_force(&self.model, &self.state, j)
+        self.motion(reduced::UV, |x| outputs::bearing_force(&self.model, x, j))
     }
 
     /// A spool's angle phi (rad); 0 for the casing.
@@ -651,7 +739,7 @@ impl Simulation {
 
     /// Vibration energy `v^T M v / 2 + u^T K u / 2` (J).
     pub fn energy(&self) -> f64 {
-        outputs::energy(&self.model, &self.state)
+        self.motion(reduced::UV, |x| outputs::energy(&self.model, x))
     }
 
     /// Everything needed to continue exactly, as numbers ([`snapshot`]): time, spool angles
@@ -669,15 +757,46 @@ impl Simulation {
         x
     }
 
+    /// The stepped coordinates in words, for messages.
+    fn describe_coordinates(&self) -> String {
+        match &self.reduction {
+            None => "the full model, `solver.modes` = 0".into(),
+            Some(r) => format!(
+                "{} boundary DOFs and {} modes, `solver.modes` = {}",
+                r.boundary.len(),
+                r.modes(),
+                r.modes()
+            ),
+        }
+    }
+
     /// Restore [`Self::snapshot`] output after validating it (nothing changes if it is
     /// refused; a factorisation that fails leaves only the cache changed); the cached
     /// factorisations are made for the saved keys (refactorised where they differ) and the rub
     /// state is re-evaluated.
     pub fn restore(&mut self, x: &[f64]) -> Result<(), SimError> {
-        let dims = (self.model.n(), self.b.ncols(), self.model.discs.len());
-        let Some(split) = x.len().checked_sub(CACHE_KEYS) else {
-            return Err(SimError::BadState(format!("{} numbers, too few", x.len())));
-        };
+        let dims = (
+            self.state.x.u.nrows(),
+            self.b.ncols(),
+            self.model.discs.len(),
+        );
+        let want = snapshot::len(dims.0, dims.1, dims.2) + CACHE_KEYS;
+        if x.len() != want {
+            // Another number of coordinates: a state of the full or a reduced model with another
+            // `solver.modes`.
+            let other = x.len().checked_sub(want - 3 * dims.0).map(|r| r / 3);
+            return Err(SimError::BadState(match other {
+                Some(n) if x.len() == want - 3 * dims.0 + 3 * n => format!(
+                    "{} numbers, expected {want}: it is a state of a model with {n} \
+                     coordinates, this one has {} ({}); `solver.modes` must be the same",
+                    x.len(),
+                    dims.0,
+                    self.describe_coordinates(),
+                ),
+                _ => format!("{} numbers, expected {want}", x.len()),
+            }));
+        }
+        let split = x.len() - CACHE_KEYS;
         let (x, tail) = x.split_at(split);
         let r = snapshot::restore(x, dims, self.rub.law.disc_radius, self.rub_dofs.is_some())?;
         let key = |i: usize| (tail[3 * i], [tail[3 * i + 1], tail[3 * i + 2]]);
@@ -693,122 +812,24 @@ impl Simulation {
             )));
         }
         // The effective matrices the saved run was using, so that it continues bit for bit.
+        let sys = linear_system(&self.model, self.reduction.as_ref(), &self.b);
         self.integrator
-            .set_cache_keys(&linear_system(&self.model, &self.b), keys, lru as usize)
-            .map_err(|e| step_error(&self.model, &self.rub, e, r.state.t))?;
+            .set_cache_keys(&sys, keys, lru as usize)
+            .map_err(|e| {
+                step_error(
+                    &self.model,
+                    self.reduction.as_ref(),
+                    &self.rub,
+                    e,
+                    r.state.t,
+                )
+            })?;
+        self.recovery.get_mut().stale();
         self.state = r.state;
         self.inputs = r.inputs;
         self.rub = r.rub;
         self.state.rub = self.contact_at_state().unwrap_or_default();
         self.inputs_changed = r.pending;
         Ok(())
-    }
-}
-
-/// A refused step (or a failed factorisation at the build) as a simulation error at time t.
-fn step_error(model: &Model, rub: &RubSettings, e: StepError, t: f64) -> SimError {
-    match e {
-        StepError::Factor(f) => singular(model, f),
-        StepError::Newton {
-            iterations,
-            residual,
-        } => SimError::NewtonDiverged {
-            t,
-            iterations,
-            residual,
-        },
-        // The rub is the only nonlinear element.
-        StepError::OutOfRange { range, .. } => SimError::Penetration {
-            t,
-            penetration: range.value,
-            clearance: rub.law.clearance,
-            stiffness: rub.law.stiffness,
-        },
-        StepError::Diverged { max_displacement } => SimError::Diverged {
-            t,
-            max_displacement,
-        },
-        StepError::BadElement { element } => SimError::BadState(format!(
-            "nonlinear element {element} does not fit the model"
-        )),
-    }
-}
-
-/// A failed factorisation, with the failing pivot's structure, node and DOF.
-fn singular(model: &Model, e: FactorError) -> SimError {
-    match e {
-        FactorError::Pivot {
-            h,
-            pivot,
-            dof,
-            value,
-            ..
-        } => match model.layout.describe_free(dof) {
-            Some((structure, node, dof)) => SimError::SingularPivot {
-                h,
-                pivot,
-                structure,
-                node,
-                dof,
-                value,
-            },
-            None => SimError::Singular { h },
-        },
-        FactorError::NotFinite { h } => SimError::Singular { h },
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::model::Geometry;
-
-    /// A DOF with no mass, stiffness or damping (its rows and columns zeroed in a crafted
-    /// model) makes the effective matrix singular there: the message names its node and DOF.
-    #[test]
-    fn a_singular_effective_matrix_names_the_node_and_dof() {
-        let config = SimConfig::new(Geometry::default_model());
-        let mut model = Model::build(
-            &config.geometry,
-            ModelOptions {
-                casing: config.casing,
-                torsion: config.torsion,
-            },
-        )
-        .unwrap();
-        let i = model.layout.free_dof(Structure::Lp, 4, Dof::Uy).unwrap();
-        for a in [
-            &mut model.m,
-            &mut model.k,
-            &mut model.c,
-            &mut model.g_lp,
-            &mut model.g_hp,
-        ] {
-            for j in 0..a.ncols() {
-                a[(i, j)] = 0.0;
-                a[(j, i)] = 0.0;
-            }
-        }
-        let inputs = InputValues::from_geometry(&config.geometry, [100.0, -170.0]);
-        let Err(e) = Simulation::with_model(config, model, 0.0, inputs) else {
-            panic!("a singular effective matrix must be refused");
-        };
-        let SimError::SingularPivot {
-            structure,
-            node,
-            dof,
-            value,
-            ..
-        } = e
-        else {
-            panic!("not a pivot error: {e}");
-        };
-        assert_eq!(
-            (structure, node, dof, value),
-            (Structure::Lp, 4, Dof::Uy, 0.0)
-        );
-        let msg = e.to_string();
-        assert!(msg.contains("(LP node 5, uy) is 0.000e0"), "{msg}");
-        assert!(msg.contains("`solver.step`"), "{msg}");
     }
 }

@@ -10,7 +10,10 @@
 //! - Vibration energy: `v^T M v / 2 + u^T K u / 2`.
 //! - Damping power: `v^T C v`, what all damping dissipates (the gyroscopic terms do no work).
 
+use faer::MatRef;
+
 use super::loads::{RubDofs, rotor_index};
+use super::reduced::Motion;
 use super::state::State;
 use crate::model::{CasingModel, Dof, Model, Structure};
 
@@ -18,7 +21,7 @@ use crate::model::{CasingModel, Dof, Model, Structure};
 /// is constrained. Casing nodes of the point-mass variant all read the point mass.
 pub(super) fn node_value(
     model: &Model,
-    state: &State,
+    x: &Motion<'_>,
     s: Structure,
     node: usize,
     dof: Dof,
@@ -30,15 +33,12 @@ pub(super) fn node_value(
         node
     };
     let vec = match which {
-        0 => &state.x.u,
-        1 => &state.x.v,
-        2 => &state.x.a,
+        0 => x.u,
+        1 => x.v,
+        2 => x.a,
         _ => return 0.0,
     };
-    model
-        .layout
-        .free_dof(s, node, dof)
-        .map_or(0.0, |i| vec[(i, 0)])
+    model.layout.free_dof(s, node, dof).map_or(0.0, |i| vec[i])
 }
 
 /// The rub torque about +z on a rotor (N m; negative opposes a positive spin).
@@ -54,7 +54,7 @@ pub(super) fn rub_torque(rub: Option<&RubDofs>, state: &State, rotor: Structure)
 pub(super) fn drive_torque(
     model: &Model,
     clamps: &[Option<usize>; 2],
-    state: &State,
+    x: &Motion<'_>,
     rotor: Structure,
 ) -> f64 {
     let Some(c) = clamps[rotor_index(rotor)] else {
@@ -63,24 +63,22 @@ pub(super) fn drive_torque(
     let full = &model.full;
     let mut r = 0.0;
     for (fi, &ff) in model.layout.full_of_free.iter().enumerate() {
-        r += full.m[(c, ff)] * state.x.a[(fi, 0)]
-            + full.c[(c, ff)] * state.x.v[(fi, 0)]
-            + full.k[(c, ff)] * state.x.u[(fi, 0)];
+        r += full.m[(c, ff)] * x.a[fi] + full.c[(c, ff)] * x.v[fi] + full.k[(c, ff)] * x.u[fi];
     }
     r
 }
 
 /// Load carried by bearing j (N), the force end a exerts on end b (on the ground for a bearing
 /// to ground).
-pub(super) fn bearing_force(model: &Model, state: &State, j: usize) -> [f64; 2] {
+pub(super) fn bearing_force(model: &Model, x: &Motion<'_>, j: usize) -> [f64; 2] {
     let Some(b) = model.bearings.get(j) else {
         return [0.0, 0.0];
     };
     let pick = |which: usize, end: Option<(Structure, usize)>| -> [f64; 2] {
         end.map_or([0.0, 0.0], |(s, n)| {
             [
-                node_value(model, state, s, n, Dof::Ux, which),
-                node_value(model, state, s, n, Dof::Uy, which),
+                node_value(model, x, s, n, Dof::Ux, which),
+                node_value(model, x, s, n, Dof::Uy, which),
             ]
         })
     };
@@ -102,8 +100,8 @@ pub(super) fn angle(state: &State, spool: Structure) -> f64 {
 }
 
 /// Vibration energy `v^T M v / 2 + u^T K u / 2` (J).
-pub(super) fn energy(model: &Model, state: &State) -> f64 {
-    let (u, v) = (&state.x.u, &state.x.v);
+pub(super) fn energy(model: &Model, x: &Motion<'_>) -> f64 {
+    let (u, v) = (column(x.u), column(x.v));
     let mv = &model.m * v;
     let ku = &model.k * u;
     let mut e = 0.0;
@@ -113,9 +111,14 @@ pub(super) fn energy(model: &Model, state: &State) -> f64 {
     e
 }
 
+/// A slice as an n x 1 matrix.
+fn column(x: &[f64]) -> MatRef<'_, f64> {
+    MatRef::from_column_major_slice(x, x.len(), 1)
+}
+
 /// Power dissipated by all damping, `v^T C v` (W).
-pub(super) fn damping_power(model: &Model, state: &State) -> f64 {
-    let v = &state.x.v;
+pub(super) fn damping_power(model: &Model, x: &Motion<'_>) -> f64 {
+    let v = column(x.v);
     let cv = &model.c * v;
     (0..model.n()).map(|i| v[(i, 0)] * cv[(i, 0)]).sum()
 }

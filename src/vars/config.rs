@@ -304,6 +304,8 @@ impl Params {
         cfg.step = self.real(Var::Fixed(Fixed::SolverStep));
         cfg.hht_alpha = self.real(Var::Fixed(Fixed::SolverHhtAlpha));
         cfg.start_steady = self.boolean(Var::Fixed(Fixed::SolverStartSteady));
+        // The setter keeps it in [0, MAX_MODES].
+        cfg.modes = usize::try_from(self.integer(Var::Fixed(Fixed::SolverModes))).unwrap_or(0);
         cfg.unbalance_coupling = self.boolean(Var::Fixed(Fixed::UnbalanceCoupling));
         cfg.rub_enabled = self.boolean(Var::Tunable(Tunable::RubEnabled));
         cfg

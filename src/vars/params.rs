@@ -221,6 +221,7 @@ fn note(var: Var) -> Option<String> {
             }
             Fixed::SolverStep => "default 1e-4 s, from the convergence study",
             Fixed::SolverHhtAlpha => "HHT alpha: -1/3 to 0; 0 is Newmark's average acceleration",
+            Fixed::SolverModes => "fixed-interface modes of the reduced model; 0 is the full model",
             Fixed::SolverStartSteady
             | Fixed::UnbalanceCoupling
             | Fixed::CasingModel
@@ -234,6 +235,16 @@ fn note(var: Var) -> Option<String> {
 
 /// What is wrong with `v`, of the right type, for the parameter or input `s`, if anything.
 fn reason(s: &VarSpec, v: &Value) -> Option<Reason> {
+    if let (Value::Integer(n), Type::Integer, Some((min, max))) = (v, s.ty, s.range)
+        && !(min..=max).contains(&f64::from(*n))
+    {
+        return Some(Reason::OutOfRange {
+            min,
+            max,
+            unit: s.unit,
+            note: note(s.var),
+        });
+    }
     if let Value::Real(x) = v {
         if !x.is_finite() {
             return Some(Reason::NotFinite);
@@ -268,6 +279,7 @@ fn reason(s: &VarSpec, v: &Value) -> Option<Reason> {
             | Fixed::RayleighBeta
             | Fixed::SolverStep
             | Fixed::SolverHhtAlpha
+            | Fixed::SolverModes
             | Fixed::SolverStartSteady
             | Fixed::UnbalanceCoupling
             | Fixed::CasingModel

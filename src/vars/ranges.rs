@@ -20,8 +20,9 @@
 //! | `damping.beta` | [0, 1e-2] s | default 1.9e-5 |
 //! | `solver.step` | [1e-6, 1e-2] s | default 1e-4; at most 1e4 internal steps per 10 ms |
 //! | `solver.hht_alpha` | [-1/3, 0] | HHT's range of unconditional stability |
+//! | `solver.modes` (Integer) | [0, MAX_MODES] | 0: the full model; at most the interior DOFs |
 
-use super::limits::{HHT_ALPHA_MAX, HHT_ALPHA_MIN, MAX_RUB_STIFFNESS, MAX_SPEED};
+use super::limits::{HHT_ALPHA_MAX, HHT_ALPHA_MIN, MAX_MODES, MAX_RUB_STIFFNESS, MAX_SPEED};
 use super::spec::{Fixed, Input, Rotor, Tunable, Var};
 
 /// Largest unbalance accepted (kg m): 1 kg at 1 m, thousands of times the paper's.
@@ -46,7 +47,7 @@ pub const MAX_RAYLEIGH_BETA: f64 = 1e-2;
 /// 1e4 internal steps; above 1e-2 s the integrator resolves nothing of the dynamics.
 pub const SOLVER_STEP: (f64, f64) = (1e-6, 1e-2);
 
-/// `[min, max]` of a Real parameter or input; `None` for other variables.
+/// `[min, max]` of a Real or Integer parameter or input; `None` for other variables.
 pub fn range(var: Var) -> Option<(f64, f64)> {
     use std::f64::consts::TAU;
     match var {
@@ -71,6 +72,7 @@ pub fn range(var: Var) -> Option<(f64, f64)> {
             Fixed::RayleighBeta => Some((0.0, MAX_RAYLEIGH_BETA)),
             Fixed::SolverStep => Some(SOLVER_STEP),
             Fixed::SolverHhtAlpha => Some((HHT_ALPHA_MIN, HHT_ALPHA_MAX)),
+            Fixed::SolverModes => Some((0.0, MAX_MODES as f64)),
             Fixed::SolverStartSteady
             | Fixed::UnbalanceCoupling
             | Fixed::CasingModel

@@ -182,6 +182,7 @@ pub enum Fixed {
     SolverStep,
     SolverHhtAlpha,
     SolverStartSteady,
+    SolverModes,
     UnbalanceCoupling,
     CasingModel,
     TorsionBoundary,

@@ -53,7 +53,11 @@ impl Builder {
             start,
             unit,
             display_unit,
-            range: if ty == Type::Real { range(var) } else { None },
+            range: if matches!(ty, Type::Real | Type::Integer) {
+                range(var)
+            } else {
+                None
+            },
             description,
         });
     }
@@ -340,6 +344,21 @@ pub fn table(g: &Geometry, sizes: &Sizes) -> Vec<VarSpec> {
         None,
         None,
         "start from the linear steady unbalance response instead of rest".into(),
+    );
+    b.push(
+        "solver.modes".into(),
+        Var::Fixed(Fixed::SolverModes),
+        Type::Integer,
+        Causality::Parameter,
+        Variability::Fixed,
+        Some(Value::Integer(0)),
+        None,
+        None,
+        "reduced-order model: the number of fixed-interface modes of a Craig-Bampton model that \
+         keeps every disc's ux, uy, rz, the rub casing node's ux, uy and the bearings' ends \
+         physical; 0 = the full model (default); more modes than the model's interior DOFs is \
+         an error; 24 reproduces the default geometry's Table 2 rub within 0.1 %"
+            .into(),
     );
     b.push(
         "model.unbalance_coupling".into(),

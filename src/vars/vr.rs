@@ -99,6 +99,7 @@ pub fn value_reference(var: Var) -> u32 {
             Fixed::TorsionBoundary => 206,
             Fixed::Geometry => 207,
             Fixed::UnbalanceCoupling => 208,
+            Fixed::SolverModes => 209,
             Fixed::UnbalancePhase(k) => 300 + nr(k),
             Fixed::BearingStiffness(j, a) => 400 + 10 * nr(j) + axis(a),
             Fixed::BearingDamping(j, a) => 400 + 10 * nr(j) + 2 + axis(a),

@@ -1,0 +1,288 @@
+//! The reduced-order option (`solver.modes`, [`dual_rotor_casing::model::reduced`]) against the
+//! full model on the default geometry: the Table 2 case's rub and spectrum lines, the Campbell
+//! frequencies below 200 Hz, a run-up through the first critical speed, and FMU-state
+//! snapshots.
+
+mod common;
+
+use std::f64::consts::PI;
+
+use dual_rotor_casing::analysis::modal::OVERDAMPED;
+use dual_rotor_casing::model::reduced::{boundary_dofs, reduce};
+use dual_rotor_casing::model::{Dof, Geometry, Model, ModelOptions};
+use dual_rotor_casing::sim::{InputValues, SimConfig, Simulation};
+use faer::Mat;
+
+/// The number of fixed-interface modes the documentation recommends for the default geometry.
+const MODES: usize = 24;
+
+/// LP speed of the Table 2 case (rad/s) and the speed ratio.
+const LP: f64 = 3000.0 * PI / 30.0;
+const ETA: f64 = -1.7;
+/// Communication step (s): the sampling of the spectra.
+const DT: f64 = 1e-3;
+
+fn config(modes: usize) -> SimConfig {
+    let mut c = SimConfig::new(Geometry::default_model());
+    c.modes = modes;
+    c
+}
+
+fn sim(cfg: SimConfig, speeds: [f64; 2]) -> Simulation {
+    let inputs = InputValues::from_geometry(&cfg.geometry, speeds);
+    Simulation::new(cfg, 0.0, inputs).unwrap()
+}
+
+fn rel(a: f64, b: f64) -> f64 {
+    (a - b).abs() / b.abs()
+}
+
+/// Amplitude of x (sampled every DT) at f Hz, Hann-windowed (the lines sit on bins of the
+/// 1 s window).
+fn amplitude(x: &[f64], f: f64) -> f64 {
+    let n = x.len();
+    let mean = x.iter().sum::<f64>() / n as f64;
+    let (mut re, mut im, mut ws) = (0.0, 0.0, 0.0);
+    for (i, &xi) in x.iter().enumerate() {
+        let w = 0.5 - 0.5 * (2.0 * PI * i as f64 / n as f64).cos();
+        let ph = 2.0 * PI * f * DT * i as f64;
+        re += (xi - mean) * w * ph.cos();
+        im -= (xi - mean) * w * ph.sin();
+        ws += w;
+    }
+    2.0 * (re * re + im * im).sqrt() / ws
+}
+
+/// The Table 2 case (coupled, with rub) from the linear steady start: RMS normal force over
+/// the last second of 2 s and the disc-1 ux line amplitudes at f1, f2, f2-f1, 2f1-f2, f1+f2.
+fn table2(modes: usize) -> (f64, [f64; 5]) {
+    let mut cfg = config(modes);
+    cfg.start_steady = true;
+    let mut s = sim(cfg, [LP, ETA * LP]);
+    let d = s.model().discs[0].clone();
+    let (mut x, mut fn2) = (Vec::new(), 0.0);
+    for k in 1..=2000 {
+        s.advance(DT).unwrap();
+        if k > 1000 {
+            x.push(s.node_value(d.structure, d.node, Dof::Ux, 0));
+            fn2 += s.rub_state().normal_force.powi(2);
+        }
+    }
+    let (f1, f2) = (LP / (2.0 * PI), (ETA * LP / (2.0 * PI)).abs());
+    let lines = [f1, f2, f2 - f1, 2.0 * f1 - f2, f1 + f2].map(|f| amplitude(&x, f));
+    ((fn2 / 1000.0).sqrt(), lines)
+}
+
+const LINES: [&str; 5] = ["f1", "f2", "f2-f1", "2f1-f2", "f1+f2"];
+
+#[test]
+fn table2_case_within_half_a_percent_of_the_full_model() {
+    let (rms0, lines0) = table2(0);
+    let (rms, lines) = table2(MODES);
+    assert!(
+        rms0 > 100.0,
+        "the Table 2 case rubs: RMS normal force {rms0} N"
+    );
+    assert!(
+        rel(rms, rms0) < 5e-3,
+        "RMS normal force {rms} N, full model {rms0} N"
+    );
+    for ((name, a), a0) in LINES.iter().zip(lines).zip(lines0) {
+        assert!(
+            rel(a, a0) < 5e-3,
+            "{name} line of disc 1: {a:e} m, full model {a0:e} m"
+        );
+    }
+}
+
+#[test]
+#[ignore = "a sweep over solver.modes, for choosing MODES: cargo test --release --test reduced -- --ignored --nocapture"]
+fn sweep_modes() {
+    let (rms, lines) = table2(0);
+    println!("full: rms {rms:.6} N, lines {lines:?}");
+    for modes in [4, 8, 12, 16, 20, 24, 32, 40, 60] {
+        let t = std::time::Instant::now();
+        let (r, l) = table2(modes);
+        let errs: Vec<String> = l
+            .iter()
+            .zip(&lines)
+            .map(|(a, b)| format!("{:.2e}", rel(*a, *b)))
+            .collect();
+        println!(
+            "modes {modes:>3}: rms err {:.2e}, line errs {:?}, {:.2} s",
+            rel(r, rms),
+            errs,
+            t.elapsed().as_secs_f64()
+        );
+    }
+}
+
+/// Damped frequencies (Hz) of the modes with `|lambda|` below `2 pi limit`, overdamped ones
+/// left out as in [`dual_rotor_casing::analysis::modal`], of `M q'' + (C + W_L G_LP + W_H G_HP) q' + K q = 0`.
+fn frequencies(
+    m: &Mat<f64>,
+    k: &Mat<f64>,
+    c: &Mat<f64>,
+    g: [&Mat<f64>; 2],
+    speeds: [f64; 2],
+    limit: f64,
+) -> Vec<f64> {
+    let d = Mat::from_fn(m.nrows(), m.ncols(), |i, j| {
+        c[(i, j)] + speeds[0] * g[0][(i, j)] + speeds[1] * g[1][(i, j)]
+    });
+    let mut f: Vec<f64> = common::eigen::quadratic_eigen(m, &d, k)
+        .into_iter()
+        .filter(|(l, _)| l.im > 0.0 && l.norm() < 2.0 * PI * limit && -l.re / l.norm() < OVERDAMPED)
+        .map(|(l, _)| l.im / (2.0 * PI))
+        .collect();
+    f.sort_by(f64::total_cmp);
+    f
+}
+
+fn default_model() -> Model {
+    let g = Geometry::default_model();
+    Model::build(&g, ModelOptions::from_geometry(&g)).unwrap()
+}
+
+/// The Campbell frequencies below 200 Hz, full and reduced with `modes`, at LP `rpm`.
+fn campbell(model: &Model, modes: usize, rpm: f64) -> (Vec<f64>, Vec<f64>) {
+    let w = rpm * PI / 30.0;
+    let speeds = [w, ETA * w];
+    let full = frequencies(
+        &model.m,
+        &model.k,
+        &model.c,
+        [&model.g_lp, &model.g_hp],
+        speeds,
+        200.0,
+    );
+    let r = reduce(model, &boundary_dofs(model), modes).unwrap();
+    // Reduced frequencies just above 200 Hz may belong to a full one just below.
+    let red = frequencies(&r.m, &r.k, &r.c, [&r.g_lp, &r.g_hp], speeds, 210.0);
+    (full, red)
+}
+
+/// Peak whirl radius of disc 1 during an LP ramp from 1800 to 2900 rev/min in 2 s (HP at
+/// eta x LP), from the steady state at 1800 rev/min, through the first critical speed (the LP
+/// line crossing the first forward pair near 2374 rev/min).
+fn run_up(modes: usize, rub: bool) -> (f64, f64) {
+    let (w0, w1, secs) = (1800.0 * PI / 30.0, 2900.0 * PI / 30.0, 2.0);
+    let rate = (w1 - w0) / secs;
+    let mut cfg = config(modes);
+    cfg.start_steady = true;
+    cfg.rub_enabled = rub;
+    let mut inputs = InputValues::from_geometry(&cfg.geometry, [w0, ETA * w0]);
+    inputs.speed_rate = [rate, ETA * rate];
+    let mut s = Simulation::new(cfg, 0.0, inputs).unwrap();
+    let d = s.model().discs[0].clone();
+    let (mut peak, mut at) = (0.0_f64, 0.0);
+    for _ in 0..(secs / DT).round() as usize {
+        s.advance(DT).unwrap();
+        let r = s
+            .node_value(d.structure, d.node, Dof::Ux, 0)
+            .hypot(s.node_value(d.structure, d.node, Dof::Uy, 0));
+        if r > peak {
+            peak = r;
+            at = s.inputs().speed[0] * 30.0 / PI;
+        }
+    }
+    (peak, at)
+}
+
+#[test]
+fn campbell_frequencies_below_200_hz_within_half_a_percent() {
+    let model = default_model();
+    for rpm in [0.0, 3000.0, 6000.0] {
+        let (full, red) = campbell(&model, MODES, rpm);
+        assert!(full.len() >= 10, "{rpm} rev/min: {full:?}");
+        let red_below: Vec<f64> = red.iter().copied().filter(|&f| f < 200.0).collect();
+        assert!(
+            red_below.len().abs_diff(full.len()) <= 1,
+            "{rpm} rev/min: full {full:?}, reduced {red:?}"
+        );
+        for f in &full {
+            let near = red.iter().fold(f64::INFINITY, |b, g| b.min((g - f).abs()));
+            assert!(
+                near < 5e-3 * f,
+                "{rpm} rev/min: {f} Hz, nearest reduced {near} Hz away ({red:?})"
+            );
+        }
+    }
+}
+
+#[test]
+fn run_up_through_the_first_critical_speed_within_one_percent() {
+    // Without rub the peak is the first critical speed; with it, the rub near 2900 rev/min.
+    for rub in [false, true] {
+        let (p0, at0) = run_up(0, rub);
+        let (p, at) = run_up(MODES, rub);
+        if !rub {
+            assert!(
+                (2300.0..2700.0).contains(&at0),
+                "the peak at {at0} rev/min is not the first critical speed"
+            );
+        }
+        assert!(
+            rel(p, p0) < 1e-2,
+            "rub {rub}: peak whirl {p:e} m at {at} rev/min, full model {p0:e} m at {at0}"
+        );
+    }
+}
+
+/// u of disc 1 and the normal force over `steps` communication steps, as bits.
+fn trace(s: &mut Simulation, steps: usize) -> Vec<u64> {
+    let d = s.model().discs[0].clone();
+    let mut out = Vec::new();
+    for _ in 0..steps {
+        s.advance(DT).unwrap();
+        out.push(s.node_value(d.structure, d.node, Dof::Ux, 0).to_bits());
+        out.push(s.node_value(d.structure, d.node, Dof::Ux, 2).to_bits());
+        out.push(s.rub_state().normal_force.to_bits());
+        out.push(s.energy().to_bits());
+        out.push(
+            s.drive_torque(dual_rotor_casing::model::Structure::Hp)
+                .to_bits(),
+        );
+    }
+    out
+}
+
+#[test]
+fn snapshots_continue_bit_for_bit_and_another_modes_snapshot_is_refused() {
+    let mut a = sim(config(MODES), [LP, ETA * LP]);
+    trace(&mut a, 120);
+    let snap = a.snapshot();
+    let expected = trace(&mut a, 80);
+    // The same instance, rolled back, and a fresh one of the same configuration.
+    a.restore(&snap).unwrap();
+    assert_eq!(trace(&mut a, 80), expected);
+    let mut b = sim(config(MODES), [LP, ETA * LP]);
+    b.restore(&snap).unwrap();
+    assert_eq!(trace(&mut b, 80), expected);
+    // The full model and another number of modes refuse it, and it them.
+    let mut full = sim(config(0), [LP, ETA * LP]);
+    let mut other = sim(config(MODES - 4), [LP, ETA * LP]);
+    for s in [&mut full, &mut other] {
+        let e = s.restore(&snap).unwrap_err().to_string();
+        assert!(e.contains("solver.modes"), "{e}");
+        assert!(e.contains(&format!("{} coordinates", 26 + MODES)), "{e}");
+    }
+    let e = a.restore(&full.snapshot()).unwrap_err().to_string();
+    assert!(e.contains("`solver.modes` = 24"), "{e}");
+}
+
+#[test]
+fn too_many_modes_are_refused_with_the_limit() {
+    let model = default_model();
+    let interior = model.n() - boundary_dofs(&model).len();
+    let inputs = InputValues::from_geometry(&Geometry::default_model(), [LP, ETA * LP]);
+    let Err(e) = Simulation::new(config(interior + 1), 0.0, inputs) else {
+        panic!("more modes than interior DOFs must be refused");
+    };
+    let msg = e.to_string();
+    assert!(msg.contains("solver.modes"), "{msg}");
+    assert!(msg.contains(&format!("at most {interior}")), "{msg}");
+    let inputs = InputValues::from_geometry(&Geometry::default_model(), [LP, ETA * LP]);
+    let s = Simulation::new(config(interior), 0.0, inputs).unwrap();
+    assert_eq!(s.reduction().map(|r| r.modes()), Some(interior));
+}
