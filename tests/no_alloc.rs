@@ -39,9 +39,14 @@ unsafe impl GlobalAlloc for Counting {
 #[global_allocator]
 static GLOBAL: Counting = Counting;
 
-/// An initialised instance with the given spool speeds (rad/s), without a logger.
-fn start(name: &str, speeds: [f64; 2]) -> Fmu {
+/// Fixed-interface modes of the reduced model in the tests of it.
+const MODES: i32 = 24;
+
+/// An initialised instance with the given spool speeds (rad/s) and `solver.modes`, without a
+/// logger.
+fn start_with(name: &str, speeds: [f64; 2], modes: i32) -> Fmu {
     let f = Fmu::quiet(name);
+    assert_eq!(f.set_int("solver.modes", modes), Fmi2Status::Ok);
     let vrs = [vr("lp.speed"), vr("hp.speed")];
     // SAFETY: two value references, two values.
     unsafe {
@@ -56,11 +61,29 @@ fn start(name: &str, speeds: [f64; 2]) -> Fmu {
 
 #[test]
 fn do_step_does_not_allocate() {
-    let f = start("noalloc", TABLE2_SPEEDS);
+    steps_without_allocating(0);
+}
+
+#[test]
+fn do_step_does_not_allocate_in_the_reduced_model() {
+    steps_without_allocating(MODES);
+}
+
+/// 1500 steps of the Table 2 case with `solver.modes` = `modes`, reading outputs that the
+/// reduced model recovers (disc and node values, a bearing force), allocate nothing.
+fn steps_without_allocating(modes: i32) {
+    let f = start_with("noalloc", TABLE2_SPEEDS, modes);
     let c = f.c;
     unsafe {
-        let out = [vr("disc[1].ux"), vr("rub.normal_force")];
-        let mut vals = [0.0; 2];
+        let out = [
+            vr("disc[1].ux"),
+            vr("rub.normal_force"),
+            vr("casing.node[3].ux"),
+            vr("bearing[1].fx"),
+            vr("casing.node[3].ax"),
+            vr("lp.node[3].ux"),
+        ];
+        let mut vals = [0.0; 6];
         let mut t = 0.0;
         // Warm up (the first step factorises), then count.
         assert_eq!(fmi2DoStep(c, t, 1e-3, 1), Fmi2Status::Ok);
@@ -71,7 +94,7 @@ fn do_step_does_not_allocate() {
             assert_eq!(fmi2DoStep(c, t, 1e-3, 1), Fmi2Status::Ok);
             t += 1e-3;
             assert_eq!(
-                fmi2GetReal(c, out.as_ptr(), 2, vals.as_mut_ptr()),
+                fmi2GetReal(c, out.as_ptr(), out.len(), vals.as_mut_ptr()),
                 Fmi2Status::Ok
             );
             if vals[1] > 0.0 {
@@ -89,10 +112,19 @@ fn do_step_does_not_allocate() {
 
 #[test]
 fn do_step_does_not_allocate_during_a_run_up() {
+    run_up_without_allocating(0);
+}
+
+#[test]
+fn do_step_does_not_allocate_during_a_run_up_in_the_reduced_model() {
+    run_up_without_allocating(MODES);
+}
+
+fn run_up_without_allocating(modes: i32) {
     // A ramp crosses many refactorisation thresholds: the factorisations are refactored in
     // place. Speeds ramp through fmi2SetRealInputDerivatives and through fmi2SetReal at every
     // communication point (as a master interpolating an input table does).
-    let f = start("runup", [10.0, -17.0]);
+    let f = start_with("runup", [10.0, -17.0], modes);
     let c = f.c;
     let vrs = [vr("lp.speed"), vr("hp.speed")];
     unsafe {

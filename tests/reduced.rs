@@ -286,3 +286,80 @@ fn too_many_modes_are_refused_with_the_limit() {
     let s = Simulation::new(config(interior), 0.0, inputs).unwrap();
     assert_eq!(s.reduction().map(|r| r.modes()), Some(interior));
 }
+
+// ---- Through the FMI interface -------------------------------------------------------------
+
+use dual_rotor_casing::fmi2::ffi::Fmi2Status;
+use dual_rotor_casing::fmi2::harness::{Fmu, logged};
+use dual_rotor_casing::fmi2::{fmi2EnterInitializationMode, fmi2ExitInitializationMode};
+
+/// Some outputs of an instance over `steps` communication steps from `t`, as bits.
+fn fmu_trace(f: &Fmu, t: f64, steps: usize) -> Vec<u64> {
+    let mut out = Vec::new();
+    for k in 0..steps {
+        assert_eq!(f.step(t + k as f64 * DT, DT), Fmi2Status::Ok);
+        for n in [
+            "disc[1].ux",
+            "lp.node[3].uy",
+            "rub.normal_force",
+            "bearing[1].fx",
+            "model.vibration_energy",
+        ] {
+            out.push(f.get(n).to_bits());
+        }
+    }
+    out
+}
+
+#[test]
+fn fmu_state_of_the_reduced_model_round_trips_and_carries_its_modes() {
+    let a = Fmu::table2("reduced-a");
+    assert_eq!(a.set_int("solver.modes", MODES as i32), Fmi2Status::Ok);
+    a.init(0.0, None);
+    fmu_trace(&a, 0.0, 100);
+    let bytes = a.state_bytes();
+    let expected = fmu_trace(&a, 0.1, 50);
+    // Rolled back in place, and in an instance of the full model: the state holds the fixed
+    // parameters, so that one continues with the reduced model too.
+    a.restore_bytes(&bytes);
+    assert_eq!(fmu_trace(&a, 0.1, 50), expected);
+    let b = Fmu::table2("reduced-b");
+    b.init(0.0, None);
+    fmu_trace(&b, 0.0, 10);
+    b.restore_bytes(&bytes);
+    assert_eq!(fmu_trace(&b, 0.1, 50), expected);
+    // The full model differs.
+    let c = Fmu::table2("full");
+    c.init(0.0, None);
+    assert_ne!(fmu_trace(&c, 0.0, 150)[250..], expected[..]);
+}
+
+#[test]
+fn fmu_refuses_modes_out_of_range_and_beyond_the_interior() {
+    let f = Fmu::table2("modes");
+    assert_eq!(f.set_int("solver.modes", -1), Fmi2Status::Error);
+    assert_eq!(f.set_int("solver.modes", 201), Fmi2Status::Error);
+    assert!(logged(
+        &f.all(),
+        Fmi2Status::Error,
+        &["solver.modes", "[0, 200]"]
+    ));
+    let f = Fmu::table2("modes-interior");
+    assert_eq!(f.set_int("solver.modes", 200), Fmi2Status::Ok);
+    assert_eq!(f.setup(0.0, None), Fmi2Status::Ok);
+    // SAFETY: a live component.
+    let status = unsafe {
+        assert_eq!(fmi2EnterInitializationMode(f.c), Fmi2Status::Ok);
+        fmi2ExitInitializationMode(f.c)
+    };
+    assert_eq!(status, Fmi2Status::Error);
+    assert!(
+        logged(
+            &f.all(),
+            Fmi2Status::Error,
+            &["solver.modes", "at most 141"]
+        ),
+        "{:?}",
+        f.all()
+    );
+}

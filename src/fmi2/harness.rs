@@ -24,8 +24,8 @@ use super::{
     fmi2DeSerializeFMUstate, fmi2DoStep, fmi2EnterInitializationMode, fmi2ExitInitializationMode,
     fmi2FreeFMUstate, fmi2FreeInstance, fmi2GetBoolean, fmi2GetFMUstate, fmi2GetReal,
     fmi2GetRealStatus, fmi2Instantiate, fmi2Reset, fmi2SerializeFMUstate,
-    fmi2SerializedFMUstateSize, fmi2SetBoolean, fmi2SetFMUstate, fmi2SetReal, fmi2SetString,
-    fmi2SetupExperiment,
+    fmi2SerializedFMUstateSize, fmi2SetBoolean, fmi2SetFMUstate, fmi2SetInteger, fmi2SetReal,
+    fmi2SetString, fmi2SetupExperiment,
 };
 use crate::vars::{self, Causality, GUID, Type};
 
@@ -313,6 +313,11 @@ impl Fmu {
     pub fn set_bool(&self, name: &str, v: bool) -> Fmi2Status {
         // SAFETY: as above.
         unsafe { fmi2SetBoolean(self.c, &vr(name), 1, &i32::from(v)) }
+    }
+
+    pub fn set_int(&self, name: &str, v: i32) -> Fmi2Status {
+        // SAFETY: as above.
+        unsafe { fmi2SetInteger(self.c, &vr(name), 1, &v) }
     }
 
     pub fn set_string(&self, name: &str, v: &str) -> Fmi2Status {

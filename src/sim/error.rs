@@ -4,9 +4,8 @@
 use std::fmt;
 
 use super::config::MAX_SUBSTEPS;
-use super::inputs::RubSettings;
 use super::limits::MIN_STEP;
-use crate::contact::{PENETRATION_LIMIT_FACTOR, PENETRATION_LIMIT_FLOOR};
+use crate::contact::{PENETRATION_LIMIT_FACTOR, PENETRATION_LIMIT_FLOOR, RubLaw};
 use crate::model::{Dof, Model, ModelError, Reduction, Structure};
 use crate::solver::{FactorError, StepError};
 
@@ -184,7 +183,7 @@ pub fn time(x: f64) -> String {
 pub(super) fn step_error(
     model: &Model,
     reduction: Option<&Reduction>,
-    rub: &RubSettings,
+    law: &RubLaw,
     e: StepError,
     t: f64,
 ) -> SimError {
@@ -202,8 +201,8 @@ pub(super) fn step_error(
         StepError::OutOfRange { range, .. } => SimError::Penetration {
             t,
             penetration: range.value,
-            clearance: rub.law.clearance,
-            stiffness: rub.law.stiffness,
+            clearance: law.clearance,
+            stiffness: law.stiffness,
         },
         StepError::Diverged { max_displacement } => SimError::Diverged {
             t,

@@ -13,9 +13,10 @@
 //! communication point on, so forces and accelerations jump there).
 //!
 //! Files: `config` (what is fixed at the build), `inputs` (inputs and rub settings, their
-//! ranges and ramps), `loads` (the load columns B and the unbalance loads), `state`, `outputs`
-//! (what is reported), `snapshot` (the state as numbers), `error`, `limits` (the ranges, shared
-//! with the variable table).
+//! ranges and ramps), `loads` (the load columns B and the unbalance loads), `restart` (loads
+//! and accelerations after an input jumped), `state`, `outputs` (what is reported), `reduced`
+//! (the reduced-order option and the recovery of the full motion), `snapshot` (the state as
+//! numbers), `error`, `limits` (the ranges, shared with the variable table).
 
 mod config;
 mod error;
@@ -24,6 +25,7 @@ pub mod limits;
 mod loads;
 mod outputs;
 mod reduced;
+mod restart;
 mod snapshot;
 mod state;
 #[cfg(test)]
@@ -31,8 +33,7 @@ mod tests;
 
 use std::cell::RefCell;
 
-use faer::linalg::matmul::matmul;
-use faer::{Accum, Mat, Par, Side};
+use faer::{Mat, Side};
 
 use crate::analysis::modal::Speeds;
 use crate::analysis::response::unbalance_response;
@@ -60,8 +61,6 @@ pub use limits::{MAX_RUB_STIFFNESS, MAX_SPEED, MIN_STEP};
 /// Numbers after the state proper in a snapshot: the two cached factorisations' step sizes and
 /// speeds, and the slot refactorised next.
 const CACHE_KEYS: usize = 7;
-/// Most fixed-point passes of a restart with the coupling.
-const RESTART_PASSES: usize = 20;
 
 pub struct Simulation {
     model: Model,
@@ -243,7 +242,7 @@ impl Simulation {
             inputs.speed,
             &elements,
         )
-        .map_err(|e| step_error(&model, reduction.as_ref(), &rub, e, t0))?;
+        .map_err(|e| step_error(&model, reduction.as_ref(), &rub.law, e, t0))?;
         let recovery = RefCell::new(match &reduction {
             Some(_) => Recovery::new(model.n()),
             None => Recovery::default(),
@@ -452,131 +451,13 @@ impl Simulation {
                 &step,
                 elements,
             )
-            .map_err(|e| step_error(&self.model, self.reduction.as_ref(), &self.rub, e, t1))?;
+            .map_err(|e| step_error(&self.model, self.reduction.as_ref(), &self.rub.law, e, t1))?;
         self.recovery.get_mut().stale();
         self.state.t = t1;
         self.state.phi = phi1;
         self.state.omega = omega1;
         self.state.rub = rub.map_or_else(RubState::default, |e| *e.state());
         Ok(())
-    }
-
-    /// Loads, contact forces and accelerations at the current time from the current inputs:
-    /// `M a0 = B p0 - (C + Omega G) v0 - K u0`, after an input or rub setting jumped.
-    fn restart_loads(&mut self) -> Result<(), SimError> {
-        let t0 = self.state.t;
-        let (omega0, accel0) = self.inputs.speeds_at(t0);
-        for (name, v) in SPEED_NAMES.into_iter().zip(omega0) {
-            check_speed(name, v)?;
-        }
-        self.state.omega = omega0;
-        let now = ElementContext {
-            t: t0,
-            phi: self.state.phi,
-            omega: omega0,
-            accel: accel0,
-        };
-        loads::external_loads(
-            &mut self.state.x.p,
-            &self.model,
-            &self.inputs,
-            self.unbalance.is_some(),
-            &now,
-        );
-        self.state.rub = RubState::default();
-        if let Some(g) = self.contact_at_state()
-            && let Some(rd) = &self.rub_dofs
-        {
-            let col = rd.at.first_column;
-            for j in 0..5 {
-                self.state.x.p[(col + j, 0)] = g.force[j];
-            }
-            self.state.rub = g;
-        }
-        let x = &self.state.x;
-        let m = linear_system(&self.model, self.reduction.as_ref(), &self.b);
-        matmul(
-            self.r0.as_mut(),
-            Accum::Replace,
-            self.b.as_ref(),
-            x.p.as_ref(),
-            1.0,
-            Par::Seq,
-        );
-        for (a, y, scale) in [
-            (m.c, &x.v, -1.0),
-            (m.g_lp, &x.v, -omega0[0]),
-            (m.g_hp, &x.v, -omega0[1]),
-            (m.k, &x.u, -1.0),
-        ] {
-            matmul(
-                self.r0.as_mut(),
-                Accum::Add,
-                a.as_ref(),
-                y.as_ref(),
-                scale,
-                Par::Seq,
-            );
-        }
-        matmul(
-            self.state.x.a.as_mut(),
-            Accum::Replace,
-            self.m_inv.as_ref(),
-            self.r0.as_ref(),
-            1.0,
-            Par::Seq,
-        );
-        self.restart_coupling(&now);
-        self.recovery.get_mut().stale();
-        self.inputs_changed = false;
-        Ok(())
-    }
-
-    /// With the coupling, its forces depend on the accelerations they cause:
-    /// `M a = B p(a) - D v - K u`. From the accelerations without them, iterate
-    /// `a += M^-1 B_c (p_c(a) - p_c)` to a fixed point (a contraction by about
-    /// `U^2 / (m I_p)`, 1e-4 at the paper's unbalances: three or four passes).
-    fn restart_coupling(&mut self, now: &ElementContext) {
-        let Some(el) = self.unbalance.as_mut() else {
-            return;
-        };
-        for k in 0..el.discs().len() {
-            el.set_amount(k, self.inputs.unbalance_at(k, now.t));
-        }
-        let cols = 3 * el.discs().len();
-        let f = &mut self.restart_forces;
-        f.resize(cols, 0.0);
-        for _ in 0..RESTART_PASSES {
-            let x = &mut self.state.x;
-            el.forces_at(
-                x.u.col_as_slice(0),
-                x.v.col_as_slice(0),
-                x.a.col_as_slice(0),
-                now,
-                f,
-            );
-            let p = &mut x.p.col_as_slice_mut(0)[..cols];
-            let mut change: f64 = 0.0;
-            let mut size: f64 = 0.0;
-            for (j, (pj, &fj)) in p.iter_mut().zip(f.iter()).enumerate() {
-                let d = fj - *pj;
-                *pj = fj;
-                change = change.max(d.abs());
-                size = size.max(fj.abs());
-                if d != 0.0 {
-                    for (a, m) in
-                        x.a.col_as_slice_mut(0)
-                            .iter_mut()
-                            .zip(self.m_inv_b.col_as_slice(j))
-                    {
-                        *a += m * d;
-                    }
-                }
-            }
-            if change <= 1e-14 * size {
-                break;
-            }
-        }
     }
 
     pub fn time(&self) -> f64 {
@@ -819,7 +700,7 @@ impl Simulation {
                 step_error(
                     &self.model,
                     self.reduction.as_ref(),
-                    &self.rub,
+                    &self.rub.law,
                     e,
                     r.state.t,
                 )

@@ -102,7 +102,8 @@ fn matches_the_table() {
 }
 
 /// Every Real parameter and input declares `min` and `max`, the range its setter enforces,
-/// with the start value inside; nothing else does.
+/// with the start value inside; so does an Integer parameter with a range (`solver.modes`);
+/// nothing else does.
 #[test]
 fn real_parameters_and_inputs_declare_their_range() {
     let root = parse(MODEL_DESCRIPTION);
@@ -119,6 +120,14 @@ fn real_parameters_and_inputs_declare_their_range() {
             assert_eq!(Some((lo, hi)), t.range, "{}", t.name);
             let start = number(ty, "start").unwrap();
             assert!(lo <= start && start <= hi, "{}: start {start}", t.name);
+        } else if ty.name == "Integer" && settable && t.range.is_some() {
+            assert_eq!(min.zip(max), t.range, "{}", t.name);
+            let start = number(ty, "start").unwrap();
+            assert!(
+                min <= Some(start) && Some(start) <= max,
+                "{}: start {start}",
+                t.name
+            );
         } else {
             assert_eq!((min, max), (None, None), "{}", t.name);
         }
