@@ -5,7 +5,10 @@
 //! Usage: `realtime [SECONDS] [--steady] [--modes K]` (default 5 s of simulated time, started
 //! from rest; `--steady` starts from the linear steady unbalance response instead; `--modes K`
 //! also runs the four cases with the reduced model of K fixed-interface modes, `solver.modes`,
-//! and reports the full / reduced time per step). The communication step
+//! and reports the full / reduced time per step). `realtime --cascade [--modes K]` instead
+//! times the 51-speed cascade of the paper's Fig. 4 (LP 800 to 5800 rev/min in steps of 100,
+//! eta = -1.7, 2 s each from the linear steady state, the speeds shared out over two threads),
+//! with the full model and, given K, the reduced one. The communication step
 //! is 1e-3 s, as an FMU master would call `doStep`; the internal step is the default
 //! `solver.step`. The real-time factor is simulated seconds / wall seconds of the `advance`
 //! calls (building the model and the first factorisation are timed separately).
@@ -80,10 +83,12 @@ fn main() -> Result<(), Box<dyn Error>> {
     let mut seconds = 5.0;
     let mut steady = false;
     let mut modes = None;
+    let mut cascade = false;
     let mut args = std::env::args().skip(1);
     while let Some(arg) = args.next() {
         match arg.as_str() {
             "--steady" => steady = true,
+            "--cascade" => cascade = true,
             "--modes" => {
                 let k = args.next().unwrap_or_default();
                 modes = Some(
@@ -94,7 +99,9 @@ fn main() -> Result<(), Box<dyn Error>> {
                 );
             }
             "-h" | "--help" => {
-                println!("usage: realtime [SECONDS] [--steady] [--modes K]");
+                println!(
+                    "usage: realtime [SECONDS] [--steady] [--modes K] | --cascade [--modes K]"
+                );
                 return Ok(());
             }
             s => {
@@ -105,6 +112,21 @@ fn main() -> Result<(), Box<dyn Error>> {
                     .ok_or_else(|| format!("SECONDS must be a number > 0, got `{s}`"))?;
             }
         }
+    }
+    if cascade {
+        for k in std::iter::once(0).chain(modes) {
+            let (wall, contact) = run_cascade(k)?;
+            println!(
+                "cascade, 51 speeds x 2 s on 2 threads, {}: {wall:.2} s wall, {contact} of \
+                 102000 communication points in contact",
+                if k == 0 {
+                    "full model".to_string()
+                } else {
+                    format!("solver.modes = {k}")
+                }
+            );
+        }
+        return Ok(());
     }
     let mut cases = Vec::new();
     for k in std::iter::once(0).chain(modes) {
@@ -185,4 +207,40 @@ fn main() -> Result<(), Box<dyn Error>> {
          in blocks of {BLOCK} communication steps)"
     );
     Ok(())
+}
+
+/// The cascade with `modes` (0: the full model): wall time (s) and communication points in
+/// contact.
+fn run_cascade(modes: usize) -> Result<(f64, usize), String> {
+    let start = Instant::now();
+    let rpm: Vec<f64> = (0..51).map(|i| 800.0 + 100.0 * f64::from(i)).collect();
+    let threads: Vec<_> = (0..2)
+        .map(|t| {
+            let mine: Vec<f64> = rpm.iter().copied().skip(t).step_by(2).collect();
+            std::thread::spawn(move || -> Result<usize, String> {
+                let mut contact = 0;
+                for r in mine {
+                    let mut config = SimConfig::new(Geometry::default_model());
+                    config.modes = modes;
+                    config.start_steady = true;
+                    let w = r * std::f64::consts::PI / 30.0;
+                    let inputs = InputValues::from_geometry(&config.geometry, [w, ETA * w]);
+                    let mut sim =
+                        Simulation::new(config, 0.0, inputs).map_err(|e| e.to_string())?;
+                    for _ in 0..2000 {
+                        sim.advance(COMM_STEP).map_err(|e| e.to_string())?;
+                        contact += usize::from(sim.rub_state().in_contact);
+                    }
+                }
+                Ok(contact)
+            })
+        })
+        .collect();
+    let mut contact = 0;
+    for t in threads {
+        contact += t
+            .join()
+            .map_err(|_| "a cascade thread panicked".to_string())??;
+    }
+    Ok((start.elapsed().as_secs_f64(), contact))
 }

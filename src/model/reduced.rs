@@ -20,6 +20,12 @@
 //! With every interior mode kept the reduction is a change of basis and the reduced model has
 //! the full model's eigenvalues; `K_r = diag(K_bb + K_bi Psi, Lambda)` (the constraint modes
 //! are K-orthogonal to the fixed-interface modes), `M_r`'s modal block is the identity.
+//!
+//! The modes come from the symmetric problem `L^-1 K_ii L^-T y = lambda y` (`M_ii = L L^T`),
+//! whose rounding is that of its largest eigenvalue (the light rotary inertias make it large),
+//! refined by a Rayleigh-Ritz step on their span; the entries of K_r and M_r that vanish by
+//! construction are set to zero where they are rounding (below [`ROUNDING`] of their
+//! diagonal's scale), which keeps K_r block-diagonal for the integrator's sparse products.
 
 use std::fmt;
 
@@ -29,6 +35,10 @@ use faer::{Mat, Side};
 use super::assembly::Model;
 use super::geometry::Structure;
 use super::layout::Dof;
+
+/// Relative size below which an entry of the reduced matrices that vanishes by construction
+/// counts as rounding.
+const ROUNDING: f64 = 1e-12;
 
 /// Why a model cannot be reduced.
 #[derive(Debug, Clone, PartialEq)]
@@ -191,6 +201,7 @@ pub fn reduce(
     let vecs = eig.U();
     let mut phi = Mat::from_fn(ni, modes, |i, j| vecs[(i, j)]);
     l.transpose().solve_upper_triangular_in_place(phi.as_mut());
+    let phi = rayleigh_ritz(&phi, &k_ii, &m_ii)?;
 
     let nr = nb + modes;
     let mut t = Mat::<f64>::zeros(n, nr);
@@ -207,17 +218,32 @@ pub fn reduce(
     }
     let project = |a: &Mat<f64>| t.transpose() * a * &t;
     let modal = phi.transpose() * &m_ii;
-    let k = project(&model.k);
-    // The Rayleigh quotients: more accurate than the eigenvalues of the scaled problem, whose
-    // error is rounding of its largest eigenvalue.
-    let frequencies = (0..modes)
-        .map(|j| k[(nb + j, nb + j)].max(0.0).sqrt())
-        .collect();
+    // The entries that vanish by construction (`K_r = diag(K_bb + K_bi Psi, Lambda)`, the
+    // modal block of `M_r` the identity) are left with rounding, which fills K_r: entries
+    // coupling a mode below ROUNDING of their diagonal's scale are set to zero. (With modes
+    // near the interior's highest, the eigen-solver's rounding is larger than that; those
+    // entries stay.)
+    let mut k = project(&model.k);
+    let mut m = project(&model.m);
+    for a in nb..nr {
+        for j in 0..nr {
+            for x in [&mut k, &mut m] {
+                let scale = (x[(a, a)] * x[(j, j)]).abs().sqrt();
+                if j != a && x[(a, j)].abs() <= ROUNDING * scale {
+                    x[(a, j)] = 0.0;
+                    x[(j, a)] = 0.0;
+                }
+            }
+        }
+    }
+    // The Rayleigh quotients: accurate to the rounding of each eigenvalue, whereas an
+    // eigen-solver's eigenvalues carry that of the largest.
+    let frequencies = (nb..nr).map(|a| k[(a, a)].max(0.0).sqrt()).collect();
     Ok(Reduction {
         boundary: boundary.to_vec(),
         interior,
         frequencies,
-        m: project(&model.m),
+        m,
         k,
         c: project(&model.c),
         g_lp: project(&model.g_lp),
@@ -226,6 +252,34 @@ pub fn reduce(
         modal,
         psi,
     })
+}
+
+/// Rotate the approximate modes `phi` of `(K, M)` within their span so that they are exactly
+/// mass-normalised and K-orthogonal: the eigenvectors of the projected pencil
+/// `(phi^T K phi, phi^T M phi)`, ascending in eigenvalue. (The modes of
+/// the scaled problem `L^-1 K L^-T` carry the rounding of its largest eigenvalue, far above
+/// the lowest ones for a model with light rotary inertias.)
+fn rayleigh_ritz(phi: &Mat<f64>, k: &Mat<f64>, m: &Mat<f64>) -> Result<Mat<f64>, ReductionError> {
+    let n = phi.ncols();
+    let interior = phi.nrows();
+    let sym = |a: Mat<f64>| Mat::from_fn(n, n, |i, j| 0.5 * (a[(i, j)] + a[(j, i)]));
+    let kp = sym(phi.transpose() * k * phi);
+    let mp = sym(phi.transpose() * m * phi);
+    let llt = mp
+        .llt(Side::Lower)
+        .map_err(|_| ReductionError::MassNotDefinite { interior })?;
+    let l = llt.L();
+    let mut x = kp;
+    l.solve_lower_triangular_in_place(x.as_mut());
+    let mut s = x.transpose().to_owned();
+    l.solve_lower_triangular_in_place(s.as_mut());
+    let s = sym(s);
+    let eig = s
+        .self_adjoint_eigen(Side::Lower)
+        .map_err(|_| ReductionError::Eigen { interior })?;
+    let mut q = eig.U().to_owned();
+    l.transpose().solve_upper_triangular_in_place(q.as_mut());
+    Ok(phi * q)
 }
 
 impl Reduction {
@@ -363,37 +417,50 @@ mod tests {
         let scale = max_abs(&k_bb);
         let kr_bb = Mat::from_fn(nb, nb, |i, j| r.k[(i, j)]);
         assert!(max_abs(&(&kr_bb - &guyan)) <= 1e-9 * scale);
+        // The modes' coupling in K_r and among themselves in M_r is zero, not rounding.
         for i in 0..nb {
             for j in 0..k {
-                assert!(
-                    r.k[(i, nb + j)].abs() <= 1e-9 * scale,
-                    "K_r[{i}, {}]",
-                    nb + j
-                );
+                assert_eq!(r.k[(i, nb + j)], 0.0, "K_r[{i}, {}]", nb + j);
             }
         }
-        // Off the diagonal of Lambda: rounding of the interior's largest eigenvalue.
-        let top = r.frequencies[k - 1].powi(2);
         for i in 0..k {
             for j in 0..k {
-                let want = if i == j { 1.0 } else { 0.0 };
-                assert!((r.m[(nb + i, nb + j)] - want).abs() < 1e-9);
                 if i != j {
-                    let err = r.k[(nb + i, nb + j)].abs();
-                    assert!(err <= 1e-5 * top, "K_r modal [{i}, {j}]: {err}");
+                    assert_eq!(r.m[(nb + i, nb + j)], 0.0);
+                    assert_eq!(r.k[(nb + i, nb + j)], 0.0);
+                } else {
+                    assert!((r.m[(nb + i, nb + i)] - 1.0).abs() < 1e-12);
+                    assert_eq!(r.k[(nb + i, nb + i)].sqrt(), r.frequencies[i]);
                 }
             }
         }
         assert!(
             r.frequencies
                 .windows(2)
-                .all(|w| w[0] <= w[1] * (1.0 + 1e-6))
+                .all(|w| w[0] <= w[1] * (1.0 + 1e-9))
         );
         // The Guyan mass T_c^T M T_c, T_c = [I; Psi], is the boundary block of M_r.
         let tc = Mat::from_fn(model.n(), nb, |i, j| r.t[(i, j)]);
         let guyan_m = tc.transpose() * &model.m * &tc;
         let mr_bb = Mat::from_fn(nb, nb, |i, j| r.m[(i, j)]);
         assert!(max_abs(&(&mr_bb - &guyan_m)) <= 1e-12 * max_abs(&guyan_m));
+        // The blocks set by construction are what the projection gives, to rounding.
+        let phi = Mat::from_fn(model.n(), k, |i, j| r.t[(i, nb + j)]);
+        let kp = phi.transpose() * &model.k * &phi;
+        let mp = phi.transpose() * &model.m * &phi;
+        let top = r.frequencies[k - 1].powi(2);
+        for i in 0..k {
+            for j in 0..k {
+                assert!(
+                    (mp[(i, j)] - r.m[(nb + i, nb + j)]).abs() < 1e-9,
+                    "M [{i}, {j}]"
+                );
+                let e = (kp[(i, j)] - r.k[(nb + i, nb + j)]).abs();
+                assert!(e < 1e-8 * top, "K [{i}, {j}]: {e}");
+            }
+        }
+        let kb = tc.transpose() * &model.k * &phi;
+        assert!(max_abs(&kb) <= 1e-9 * scale, "K_b-eta {}", max_abs(&kb));
         // The projection recovers a projection recovers a displacement in the span of T.
         let q: Vec<f64> = (0..r.n()).map(|i| (i as f64 * 0.37).sin()).collect();
         let mut u = vec![0.0; model.n()];

@@ -38,9 +38,11 @@ def test_every_real_parameter_and_input_declares_min_and_max(fmu):
     assert float(by_name["damping.alpha"].max) == 1e3
     assert float(by_name["bearing[1].kxx"].max) == 1e10
     assert float(by_name["solver.step"].min) == 1e-6
-    # Nothing else declares a range.
-    others = [v.name for v in md.modelVariables if v not in reals and (v.min is not None or v.max is not None)]
-    assert others == []
+    # Of the rest only the Integer parameter solver.modes declares one.
+    others = [v for v in md.modelVariables if v not in reals and (v.min is not None or v.max is not None)]
+    assert [(v.name, v.type, int(v.min), int(v.max), int(v.start)) for v in others] == [
+        ("solver.modes", "Integer", 0, 200, 0)
+    ]
 
 
 def test_output_interval_does_not_change_the_trajectory(fmu):
