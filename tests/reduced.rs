@@ -363,3 +363,49 @@ fn fmu_refuses_modes_out_of_range_and_beyond_the_interior() {
         f.all()
     );
 }
+
+#[test]
+fn every_interior_mode_reproduces_the_full_model_in_every_variant() {
+    // With all interior modes the reduction is a change of basis: the same trajectory to
+    // rounding, with the point-mass casing and free-free torsion (inertia relief) too.
+    use dual_rotor_casing::model::{CasingModel, Structure, TorsionBc};
+    for (casing, torsion) in [
+        (CasingModel::Beam, TorsionBc::DriveClamped),
+        (CasingModel::PointMass, TorsionBc::DriveClamped),
+        (CasingModel::Beam, TorsionBc::FreeFree),
+    ] {
+        let run = |modes: usize| {
+            let mut cfg = config(modes);
+            (cfg.casing, cfg.torsion, cfg.start_steady) = (casing, torsion, true);
+            let mut s = sim(cfg, [LP, ETA * LP]);
+            let d = s.model().discs[0].clone();
+            let mut out = Vec::new();
+            for _ in 0..300 {
+                s.advance(DT).unwrap();
+                out.push([
+                    s.node_value(d.structure, d.node, Dof::Ux, 0),
+                    s.node_value(Structure::Lp, 3, Dof::Uy, 2),
+                    s.rub_state().normal_force,
+                    s.drive_torque(Structure::Hp),
+                    s.energy(),
+                    s.bearing_force(0)[1],
+                ]);
+            }
+            (out, s.model().clone())
+        };
+        let (full, model) = run(0);
+        let interior = model.n() - boundary_dofs(&model).len();
+        let (red, _) = run(interior);
+        for j in 0..6 {
+            let scale = full.iter().fold(0.0_f64, |m, r| m.max(r[j].abs()));
+            let diff = full
+                .iter()
+                .zip(&red)
+                .fold(0.0_f64, |m, (a, b)| m.max((a[j] - b[j]).abs()));
+            assert!(
+                diff <= 1e-9 * scale,
+                "{casing:?} {torsion:?} output {j}: difference {diff:e}, scale {scale:e}"
+            );
+        }
+    }
+}

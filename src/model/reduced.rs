@@ -24,7 +24,7 @@
 //! The modes come from the symmetric problem `L^-1 K_ii L^-T y = lambda y` (`M_ii = L L^T`),
 //! whose rounding is that of its largest eigenvalue (the light rotary inertias make it large),
 //! refined by a Rayleigh-Ritz step on their span; the entries of K_r and M_r that vanish by
-//! construction are set to zero where they are rounding (below [`ROUNDING`] of their
+//! construction are set to zero where they are rounding (below `ROUNDING` = 1e-12 of their
 //! diagonal's scale), which keeps K_r block-diagonal for the integrator's sparse products.
 
 use std::fmt;
