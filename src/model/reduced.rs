@@ -106,6 +106,8 @@ pub struct Reduction {
     modal: Mat<f64>,
     /// `Psi` (n_i x n_b).
     psi: Mat<f64>,
+    /// The reduced coordinate of each free DOF kept physical.
+    coordinate_of: Vec<Option<usize>>,
 }
 
 /// The DOFs the reduced model keeps physical: every disc's ux, uy, rz (the unbalance
@@ -251,6 +253,9 @@ pub fn reduce(
         t,
         modal,
         psi,
+        coordinate_of: (0..n)
+            .map(|i| boundary.iter().position(|&b| b == i))
+            .collect(),
     })
 }
 
@@ -295,6 +300,12 @@ impl Reduction {
 
     /// The reduced coordinate of a free DOF kept physical.
     pub fn coordinate(&self, free: usize) -> Option<usize> {
+        self.coordinate_of.get(free).copied().flatten()
+    }
+
+    /// [`Self::coordinate`] by search, for the unit test of the map.
+    #[cfg(test)]
+    fn coordinate_by_search(&self, free: usize) -> Option<usize> {
         self.boundary.iter().position(|&b| b == free)
     }
 
@@ -466,6 +477,9 @@ mod tests {
         let mut u = vec![0.0; model.n()];
         r.expand(&q, &mut u);
         let back = r.coordinates(&u);
+        for i in 0..model.n() {
+            assert_eq!(r.coordinate(i), r.coordinate_by_search(i));
+        }
         for (a, b) in q.iter().zip(&back) {
             assert!((a - b).abs() < 1e-9, "{a} vs {b}");
         }

@@ -46,7 +46,7 @@ use crate::unbalance::UnbalanceElement;
 use error::step_error;
 use inputs::{Inputs, SPEED_NAMES, check_rub_law, check_speed};
 use loads::{RubDofs, rotor_index};
-use reduced::{Motion, Need, Recovery, with_motion};
+use reduced::{Dofs, Motion, Need, Recovery, with_motion};
 use state::State;
 
 pub use crate::contact::{PENETRATION_LIMIT_FACTOR, PENETRATION_LIMIT_FLOOR};
@@ -474,6 +474,15 @@ impl Simulation {
         self.reduction.as_ref()
     }
 
+    /// Single DOFs of the full motion.
+    fn dofs(&self) -> Dofs<'_> {
+        Dofs {
+            reduction: self.reduction.as_ref(),
+            recovery: &self.recovery,
+            x: &self.state.x,
+        }
+    }
+
     /// Call `f` with the full motion, recovering what `need` asks for in the reduced model.
     fn motion<R>(&self, need: Need, f: impl FnOnce(&Motion<'_>) -> R) -> R {
         with_motion(
@@ -555,13 +564,7 @@ impl Simulation {
     /// Free DOF value of u, v or a (`which` 0, 1, 2) at a node, 0 where the DOF does not exist or
     /// is constrained. Casing nodes of the point-mass variant all read the point mass.
     pub fn node_value(&self, s: Structure, node: usize, dof: Dof, which: usize) -> f64 {
-        let mut need = [false; 3];
-        if let Some(w) = need.get_mut(which) {
-            *w = true;
-        }
-        self.motion(need, |x| {
-            outputs::node_value(&self.model, x, s, node, dof, which)
-        })
+        outputs::node_value(&self.model, &self.dofs(), s, node, dof, which)
     }
 
     /// The rub pair's current state (zero forces when out of contact or disabled).
@@ -610,7 +613,7 @@ impl Simulation {
     /// Load carried by bearing j: `K (u_a - u_b) + C (v_a - v_b)` (N), the force end a exerts on
     /// end b (on the ground for a bearing to ground).
     pub fn bearing_force(&self, j: usize) -> [f64; 2] {
-        self.motion(reduced::UV, |x| outputs::bearing_force(&self.model, x, j))
+        outputs::bearing_force(&self.model, &self.dofs(), j)
     }
 
     /// A spool's angle phi (rad); 0 for the casing.

@@ -13,7 +13,7 @@
 use faer::MatRef;
 
 use super::loads::{RubDofs, rotor_index};
-use super::reduced::Motion;
+use super::reduced::{Dofs, Motion};
 use super::state::State;
 use crate::model::{CasingModel, Dof, Model, Structure};
 
@@ -21,7 +21,7 @@ use crate::model::{CasingModel, Dof, Model, Structure};
 /// is constrained. Casing nodes of the point-mass variant all read the point mass.
 pub(super) fn node_value(
     model: &Model,
-    x: &Motion<'_>,
+    x: &Dofs<'_>,
     s: Structure,
     node: usize,
     dof: Dof,
@@ -32,13 +32,10 @@ pub(super) fn node_value(
     } else {
         node
     };
-    let vec = match which {
-        0 => x.u,
-        1 => x.v,
-        2 => x.a,
-        _ => return 0.0,
-    };
-    model.layout.free_dof(s, node, dof).map_or(0.0, |i| vec[i])
+    model
+        .layout
+        .free_dof(s, node, dof)
+        .map_or(0.0, |i| x.value(which, i))
 }
 
 /// The rub torque about +z on a rotor (N m; negative opposes a positive spin).
@@ -70,7 +67,7 @@ pub(super) fn drive_torque(
 
 /// Load carried by bearing j (N), the force end a exerts on end b (on the ground for a bearing
 /// to ground).
-pub(super) fn bearing_force(model: &Model, x: &Motion<'_>, j: usize) -> [f64; 2] {
+pub(super) fn bearing_force(model: &Model, x: &Dofs<'_>, j: usize) -> [f64; 2] {
     let Some(b) = model.bearings.get(j) else {
         return [0.0, 0.0];
     };

@@ -1,9 +1,11 @@
 //! The reduced-order option (`solver.modes` > 0): the integrator steps a Craig-Bampton model
 //! ([`crate::model::reduced`]) whose first coordinates are the DOFs the nonlinear elements act
 //! on (every disc's ux, uy, rz and the rub casing node's ux, uy; then the bearings' ends), so
-//! the rub and the unbalance coupling act on them unchanged, renumbered. The full displacements, velocities and
-//! accelerations `u = T q`, `v = T q'`, `a = T q''` are recovered only when an output asks
-//! for them, each once per state (a step or a restore marks them stale).
+//! the rub and the unbalance coupling act on them unchanged, renumbered. An output of a DOF
+//! kept physical reads its coordinate; the full displacements, velocities and accelerations
+//! `u = T q`, `v = T q'`, `a = T q''` are recovered only when an output asks for another DOF
+//! or for all of them (energy, damping power, drive torque), each once per state (a step or a
+//! restore marks them stale).
 //!
 //! With the full model (`solver.modes` = 0) the outputs read the integrator's state directly.
 
@@ -103,6 +105,35 @@ pub(super) fn with_motion<R>(
         v: &c.x[1],
         a: &c.x[2],
     })
+}
+
+/// Single free DOFs of the full motion of state `x`: read from `x` without a reduction; in the
+/// reduced model a boundary DOF is its coordinate (what `T q` gives for it), another one is
+/// read from the recovered vector (recovered first if stale).
+pub(super) struct Dofs<'a> {
+    pub reduction: Option<&'a Reduction>,
+    pub recovery: &'a RefCell<Recovery>,
+    pub x: &'a StepState,
+}
+
+impl Dofs<'_> {
+    /// Free DOF i of u, v or a (`which` 0, 1, 2).
+    pub fn value(&self, which: usize, i: usize) -> f64 {
+        let Some(q) = [&self.x.u, &self.x.v, &self.x.a].get(which).copied() else {
+            return 0.0;
+        };
+        let Some(r) = self.reduction else {
+            return q[(i, 0)];
+        };
+        if let Some(c) = r.coordinate(i) {
+            return q[(c, 0)];
+        }
+        let mut need = [false; 3];
+        need[which] = true;
+        with_motion(self.reduction, self.recovery, self.x, need, |m| {
+            [m.u, m.v, m.a][which].get(i).copied().unwrap_or(0.0)
+        })
+    }
 }
 
 /// Reduced coordinates of full vectors (the linear steady start), column by column.
