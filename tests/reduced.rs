@@ -409,3 +409,39 @@ fn every_interior_mode_reproduces_the_full_model_in_every_variant() {
         }
     }
 }
+
+#[test]
+fn a_refused_step_of_the_reduced_model_is_discarded_and_a_saved_state_restores() {
+    use dual_rotor_casing::fmi2::harness::real_outputs;
+    let f = Fmu::table2("reduced-discard");
+    assert_eq!(f.set_int("solver.modes", MODES as i32), Fmi2Status::Ok);
+    assert_eq!(f.set("disc[1].unbalance", 1.0), Fmi2Status::Ok);
+    f.init(0.0, None);
+    let start = f.save();
+    let bits = |f: &Fmu| -> Vec<u64> {
+        f.get_all(&real_outputs())
+            .iter()
+            .map(|x| x.to_bits())
+            .collect()
+    };
+    let h = 1e-4;
+    let mut t = 0.0;
+    let (status, before) = loop {
+        let before = bits(&f);
+        let st = f.step(t, h);
+        if st != Fmi2Status::Ok || t > 0.5 {
+            break (st, before);
+        }
+        t += h;
+    };
+    assert_eq!(status, Fmi2Status::Discard, "{:?}", f.all());
+    assert!(logged(&f.all(), Fmi2Status::Discard, &["penetration"]));
+    assert_eq!(f.last_successful_time(), t);
+    assert_eq!(bits(&f), before, "outputs changed by a refused step");
+    assert_eq!(f.restore(start), Fmi2Status::Ok);
+    assert_eq!(f.set("disc[1].unbalance", 1.56e-4), Fmi2Status::Ok);
+    for k in 0..100 {
+        assert_eq!(f.step(k as f64 * h, h), Fmi2Status::Ok);
+    }
+    assert!(f.get_all(&real_outputs()).iter().all(|x| x.is_finite()));
+}
