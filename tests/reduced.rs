@@ -87,7 +87,12 @@ fn table2_case_within_half_a_percent_of_the_full_model() {
         rel(rms, rms0) < 5e-3,
         "RMS normal force {rms} N, full model {rms0} N"
     );
+    eprintln!(
+        "RMS normal force: {rms} N, full {rms0} N, error {:.2e}",
+        rel(rms, rms0)
+    );
     for ((name, a), a0) in LINES.iter().zip(lines).zip(lines0) {
+        eprintln!("{name}: {a:e} m, full {a0:e} m, error {:.2e}", rel(a, a0));
         assert!(
             rel(a, a0) < 5e-3,
             "{name} line of disc 1: {a:e} m, full model {a0:e} m"
@@ -200,13 +205,19 @@ fn campbell_frequencies_below_200_hz_within_half_a_percent() {
             red_below.len().abs_diff(full.len()) <= 1,
             "{rpm} rev/min: full {full:?}, reduced {red:?}"
         );
+        let mut worst: f64 = 0.0;
         for f in &full {
             let near = red.iter().fold(f64::INFINITY, |b, g| b.min((g - f).abs()));
+            worst = worst.max(near / f);
             assert!(
                 near < 5e-3 * f,
                 "{rpm} rev/min: {f} Hz, nearest reduced {near} Hz away ({red:?})"
             );
         }
+        eprintln!(
+            "{rpm} rev/min: {} frequencies below 200 Hz, worst relative error {worst:.2e}",
+            full.len()
+        );
     }
 }
 
@@ -216,6 +227,11 @@ fn run_up_through_the_first_critical_speed_within_one_percent() {
     for rub in [false, true] {
         let (p0, at0) = run_up(0, rub);
         let (p, at) = run_up(MODES, rub);
+        eprintln!(
+            "run-up, rub {rub}: peak {p:e} m at {at:.0} rev/min, full {p0:e} m at {at0:.0}, \
+             error {:.2e}",
+            rel(p, p0)
+        );
         if !rub {
             assert!(
                 (2300.0..2700.0).contains(&at0),
