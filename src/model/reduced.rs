@@ -118,7 +118,9 @@ pub struct Reduction {
 /// The bearings' ends are kept because their dampers are lumped: in the default geometry's
 /// Table 2 case (b1 carries 6000 N s/m), leaving them to the fixed-interface modes takes more
 /// than 100 of the 155 interior modes to bring the rub's spectrum lines within 0.5 % of the
-/// full model; with them on the boundary, 20 modes do.
+/// full model; with them on the boundary, 20 modes do (24 bring them within 0.1 %). The
+/// interior then falls apart into the structures' interiors, whose modes are found one
+/// structure at a time: each mode stays in its structure and the reduced matrices sparse.
 pub fn boundary_dofs(model: &Model) -> Vec<usize> {
     let l = &model.layout;
     let mut out: Vec<usize> = Vec::new();
@@ -187,23 +189,7 @@ pub fn reduce(
         .map_err(|_| ReductionError::InteriorNotDefinite { interior: ni })?;
     let psi = -k_llt.solve(&k_ib);
 
-    // K_ii Phi = M_ii Phi Lambda as the symmetric L^-1 K_ii L^-T y = lambda y, M_ii = L L^T.
-    let m_llt = m_ii
-        .llt(Side::Lower)
-        .map_err(|_| ReductionError::MassNotDefinite { interior: ni })?;
-    let l = m_llt.L();
-    let mut x = k_ii.clone();
-    l.solve_lower_triangular_in_place(x.as_mut());
-    let mut s = x.transpose().to_owned();
-    l.solve_lower_triangular_in_place(s.as_mut());
-    let s = Mat::from_fn(ni, ni, |i, j| 0.5 * (s[(i, j)] + s[(j, i)]));
-    let eig = s
-        .self_adjoint_eigen(Side::Lower)
-        .map_err(|_| ReductionError::Eigen { interior: ni })?;
-    let vecs = eig.U();
-    let mut phi = Mat::from_fn(ni, modes, |i, j| vecs[(i, j)]);
-    l.transpose().solve_upper_triangular_in_place(phi.as_mut());
-    let phi = rayleigh_ritz(&phi, &k_ii, &m_ii)?;
+    let phi = interior_modes(&k_ii, &m_ii, modes)?;
 
     let nr = nb + modes;
     let mut t = Mat::<f64>::zeros(n, nr);
@@ -257,6 +243,100 @@ pub fn reduce(
             .map(|i| boundary.iter().position(|&b| b == i))
             .collect(),
     })
+}
+
+/// The parts of the interior that no stiffness or mass couples, as lists of interior indices
+/// (with the bearings' ends on the boundary, each structure's interior is one).
+fn parts(k: &Mat<f64>, m: &Mat<f64>) -> Vec<Vec<usize>> {
+    let n = k.nrows();
+    let mut root: Vec<usize> = (0..n).collect();
+    fn find(root: &mut [usize], mut i: usize) -> usize {
+        while root[i] != i {
+            root[i] = root[root[i]];
+            i = root[i];
+        }
+        i
+    }
+    for i in 0..n {
+        for j in i + 1..n {
+            if k[(i, j)] != 0.0 || k[(j, i)] != 0.0 || m[(i, j)] != 0.0 || m[(j, i)] != 0.0 {
+                let (a, b) = (find(&mut root, i), find(&mut root, j));
+                root[a.max(b)] = a.min(b);
+            }
+        }
+    }
+    let mut out: Vec<Vec<usize>> = Vec::new();
+    let mut index = vec![usize::MAX; n];
+    for i in 0..n {
+        let r = find(&mut root, i);
+        if index[r] == usize::MAX {
+            index[r] = out.len();
+            out.push(Vec::new());
+        }
+        out[index[r]].push(i);
+    }
+    out
+}
+
+/// The `modes` lowest modes of `(K, M)` (the interior's), mass-normalised, ascending, as the
+/// columns of an n x modes matrix. Each uncoupled part of the interior is solved on its own,
+/// so that each mode is confined to its part (exact zeros elsewhere).
+fn interior_modes(k: &Mat<f64>, m: &Mat<f64>, modes: usize) -> Result<Mat<f64>, ReductionError> {
+    let n = k.nrows();
+    // Per part: its indices and its modes, from the symmetric L^-1 K L^-T y = lambda y with
+    // M = L L^T.
+    let mut solved: Vec<(Vec<usize>, Vec<f64>, Mat<f64>)> = Vec::new();
+    for idx in parts(k, m) {
+        let (kp, mp) = (block(k, &idx, &idx), block(m, &idx, &idx));
+        let np = idx.len();
+        let llt = mp
+            .llt(Side::Lower)
+            .map_err(|_| ReductionError::MassNotDefinite { interior: n })?;
+        let l = llt.L();
+        let mut x = kp;
+        l.solve_lower_triangular_in_place(x.as_mut());
+        let mut s = x.transpose().to_owned();
+        l.solve_lower_triangular_in_place(s.as_mut());
+        let s = Mat::from_fn(np, np, |i, j| 0.5 * (s[(i, j)] + s[(j, i)]));
+        let eig = s
+            .self_adjoint_eigen(Side::Lower)
+            .map_err(|_| ReductionError::Eigen { interior: n })?;
+        let vals = (0..np).map(|j| eig.S().column_vector()[j]).collect();
+        let mut vecs = eig.U().to_owned();
+        l.transpose().solve_upper_triangular_in_place(vecs.as_mut());
+        solved.push((idx, vals, vecs));
+    }
+    // The lowest eigenvalues over all parts, and how many each part gives.
+    let mut all: Vec<(f64, usize)> = solved
+        .iter()
+        .enumerate()
+        .flat_map(|(p, (_, vals, _))| vals.iter().map(move |&v| (v, p)))
+        .collect();
+    all.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let mut count = vec![0; solved.len()];
+    for &(_, p) in all.iter().take(modes) {
+        count[p] += 1;
+    }
+    let mut cols: Vec<(f64, Vec<f64>)> = Vec::with_capacity(modes);
+    for ((idx, _, vecs), &c) in solved.iter().zip(&count) {
+        if c == 0 {
+            continue;
+        }
+        let phi = Mat::from_fn(idx.len(), c, |i, j| vecs[(i, j)]);
+        let (kp, mp) = (block(k, idx, idx), block(m, idx, idx));
+        let phi = rayleigh_ritz(&phi, &kp, &mp)?;
+        let kphi = &kp * &phi;
+        for j in 0..c {
+            let mut col = vec![0.0; n];
+            for (r, &i) in idx.iter().enumerate() {
+                col[i] = phi[(r, j)];
+            }
+            let q = (0..idx.len()).map(|r| phi[(r, j)] * kphi[(r, j)]).sum();
+            cols.push((q, col));
+        }
+    }
+    cols.sort_by(|a, b| a.0.total_cmp(&b.0));
+    Ok(Mat::from_fn(n, modes, |i, j| cols[j].1[i]))
 }
 
 /// Rotate the approximate modes `phi` of `(K, M)` within their span so that they are exactly
@@ -483,6 +563,42 @@ mod tests {
         for (a, b) in q.iter().zip(&back) {
             assert!((a - b).abs() < 1e-9, "{a} vs {b}");
         }
+    }
+
+    #[test]
+    fn each_mode_lies_in_one_structure_and_the_reduced_matrices_stay_sparse() {
+        let model = Model::default_model();
+        let b = boundary_dofs(&model);
+        let r = reduce(&model, &b, 24).unwrap();
+        let nb = b.len();
+        let structure = |i: usize| model.layout.describe_free(i).unwrap().0;
+        for j in nb..r.n() {
+            let mut at = (0..model.n())
+                .filter(|&i| r.t[(i, j)] != 0.0)
+                .map(structure);
+            let first = at.next().unwrap();
+            assert!(at.all(|s| s == first), "mode {} spans structures", j - nb);
+        }
+        // The LP gyroscopic matrix couples no HP or casing mode.
+        for j in nb..r.n() {
+            let s = (0..model.n()).find(|&i| r.t[(i, j)] != 0.0).map(structure);
+            if s != Some(Structure::Lp) {
+                assert!((0..r.n()).all(|i| r.g_lp[(i, j)] == 0.0), "mode {}", j - nb);
+            }
+        }
+        let nz = |a: &Mat<f64>| {
+            (0..r.n())
+                .flat_map(|i| (0..r.n()).map(move |j| (i, j)))
+                .filter(|&(i, j)| a[(i, j)] != 0.0)
+                .count()
+        };
+        let d = &r.c + &r.g_lp + &r.g_hp;
+        assert!(
+            nz(&d) < r.n() * r.n() / 2,
+            "{} of {}",
+            nz(&d),
+            r.n() * r.n()
+        );
     }
 
     #[test]
