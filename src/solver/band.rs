@@ -8,6 +8,8 @@
 //! relative to the diagonal still makes the factorisation fail rather than return garbage, and
 //! the error ([`PivotError`]) names it.
 
+use faer::traits::pulp::{Arch, Simd, WithSimd};
+
 /// Reverse Cuthill-McKee ordering of a symmetric pattern: `perm[new] = old`.
 pub fn reverse_cuthill_mckee(adj: &[Vec<usize>]) -> Vec<usize> {
     let n = adj.len();
@@ -98,6 +100,124 @@ impl Csr {
     }
 }
 
+/// The sum `s = sum_k v_k x[c_k & mask]` in the order of [`Csr::mul_add`]: four partial sums
+/// over blocks of four, combined as `(s0 + s1) + (s2 + s3)`, then the remaining terms one by
+/// one. `x` has `mask + 1` entries, a power of two.
+#[inline(always)]
+fn row_sum(cols: &[u32], vals: &[f64], x: &[f64], mask: usize) -> f64 {
+    let x = &x[..=mask];
+    let len = cols.len().min(vals.len());
+    let (cols, vals) = (&cols[..len], &vals[..len]);
+    let at = |k: usize| vals[k] * x[cols[k] as usize & mask];
+    let blocks = len / 4 * 4;
+    let mut acc = [0.0; 4];
+    let mut k = 0;
+    while k < blocks {
+        for (l, a) in acc.iter_mut().enumerate() {
+            *a += at(k + l);
+        }
+        k += 4;
+    }
+    let mut s = (acc[0] + acc[1]) + (acc[2] + acc[3]);
+    while k < len {
+        s += at(k);
+        k += 1;
+    }
+    s
+}
+
+/// The rows of `[K | D]` in a new order, for `w = K x + D y` in one pass over `[x; y]`
+/// (both in that order, y after x): row r holds the entries of row `perm[r]` of K (columns
+/// `pos[j]`) and then those of D (columns `n + pos[j]`), each in the original column order,
+/// so that every row sums in the order of [`Csr::mul_add`] and gives the same bits.
+#[derive(Debug, Clone)]
+pub struct StiffDamp {
+    n: usize,
+    row_ptr: Vec<u32>,
+    /// End of row r's K entries (start of its D entries).
+    mid: Vec<u32>,
+    col: Vec<u32>,
+    val: Vec<f64>,
+}
+
+impl StiffDamp {
+    /// From K and D (n x n) and the ordering `perm[new] = old`, `pos[old] = new`; `None` if
+    /// the indices do not fit 32 bits.
+    pub fn new(k: &Csr, d: &Csr, perm: &[usize], pos: &[usize]) -> Option<Self> {
+        let n = perm.len();
+        let idx = |v: usize| u32::try_from(v).ok();
+        let mut out = Self {
+            n,
+            row_ptr: Vec::with_capacity(n + 1),
+            mid: Vec::with_capacity(n),
+            col: Vec::with_capacity(k.val.len() + d.val.len()),
+            val: Vec::with_capacity(k.val.len() + d.val.len()),
+        };
+        out.row_ptr.push(0);
+        for &i in perm {
+            for (a, shift) in [(k, 0), (d, n)] {
+                for e in a.row_ptr[i]..a.row_ptr[i + 1] {
+                    out.col.push(idx(shift + pos[a.col[e]])?);
+                    out.val.push(a.val[e]);
+                }
+                if shift == 0 {
+                    out.mid.push(idx(out.col.len())?);
+                }
+            }
+            out.row_ptr.push(idx(out.col.len())?);
+        }
+        idx(2 * n)?;
+        Some(out)
+    }
+
+    /// The length of the vector `[x; y]` [`Self::apply`] takes: 2n rounded up to a power of
+    /// two (the entries past 2n are not read).
+    pub fn input_len(&self) -> usize {
+        (2 * self.n).next_power_of_two()
+    }
+
+    /// Refill D's values, `d(i, j)` at the original indices.
+    pub fn refill_d(&mut self, perm: &[usize], d: impl Fn(usize, usize) -> f64) {
+        for (r, &i) in perm.iter().enumerate() {
+            for e in self.mid[r] as usize..self.row_ptr[r + 1] as usize {
+                self.val[e] = d(i, perm[self.col[e] as usize - self.n]);
+            }
+        }
+    }
+
+    /// `w[r] = (0 + (K x)[r]) + (D y)[r]` for `xy = [x; y]` ([`Self::input_len`]), every
+    /// row r < n.
+    pub fn apply(&self, xy: &[f64], w: &mut [f64]) {
+        let mask = self.input_len() - 1;
+        let rows = self.row_ptr.windows(2).zip(&self.mid);
+        for (wr, (ends, &mid)) in w.iter_mut().zip(rows) {
+            let (a, m, b) = (ends[0] as usize, mid as usize, ends[1] as usize);
+            let sk = row_sum(&self.col[a..m], &self.val[a..m], xy, mask);
+            let sd = row_sum(&self.col[m..b], &self.val[m..b], xy, mask);
+            *wr = (0.0 + sk) + sd;
+        }
+    }
+}
+
+impl Csr {
+    /// The same matrix with rows and columns renumbered, `perm[new] = old`, `pos[old] = new`;
+    /// each row keeps its entries in the original column order (the same sums, bit for bit).
+    pub fn permuted(&self, perm: &[usize], pos: &[usize]) -> Self {
+        let mut row_ptr = Vec::with_capacity(perm.len() + 1);
+        let mut col = Vec::with_capacity(self.col.len());
+        let mut val = Vec::with_capacity(self.val.len());
+        row_ptr.push(0);
+        for &i in perm {
+            for e in self.row_ptr[i]..self.row_ptr[i + 1] {
+                col.push(pos[self.col[e]]);
+                val.push(self.val[e]);
+            }
+            row_ptr.push(col.len());
+        }
+        Self { row_ptr, col, val }
+    }
+}
+
 /// A pivot of the elimination that is not finite or not positive relative to its diagonal
 /// entry: its index (in the order the matrix was given), its value and the diagonal entry.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -108,18 +228,23 @@ pub struct PivotError {
 }
 
 /// LU factors of a banded matrix with half-bandwidth `b`, stored by columns of the unit lower
-/// and the upper factor.
+/// and the upper factor, each column padded to `w + 1` entries (`w` is b rounded up to a
+/// multiple of 4; the entries beyond the band are zero), so that the substitutions run over
+/// whole vectors of rows.
 #[derive(Debug, Clone)]
 pub struct BandLu {
+    /// The vector instructions of this processor.
+    arch: Arch,
     n: usize,
     b: usize,
+    w: usize,
     /// Row-major band workspace (row i holds columns i - b ..= i + b).
     work: Vec<f64>,
     diag: Vec<f64>,
+    /// Column k of L: entry `o - 1` is row `k + o`, o = 1 ..= w + 1.
     lower: Vec<f64>,
-    lower_start: Vec<usize>,
+    /// Column k of U: entry t is row `k - (w + 1) + t`, t = 0 ..= w (ascending rows).
     upper: Vec<f64>,
-    upper_start: Vec<usize>,
     inv_diag: Vec<f64>,
 }
 
@@ -127,29 +252,18 @@ impl BandLu {
     /// Factor the matrix with entries `a(i, j)` (zero outside the band). An error names the
     /// first pivot that is not positive enough to trust elimination without pivoting.
     pub fn factor(n: usize, b: usize, a: impl Fn(usize, usize) -> f64) -> Result<Self, PivotError> {
-        // Column k of L holds rows k + 1 ..= min(n - 1, k + b); column k of U rows
-        // max(0, k - b) .. k. Column storage makes both substitutions axpy updates, which
-        // vectorise (a row-wise dot product is a reduction the compiler may not reorder).
-        let (mut lower_start, mut upper_start) =
-            (Vec::with_capacity(n + 1), Vec::with_capacity(n + 1));
-        let (mut nl, mut nu) = (0, 0);
-        for k in 0..n {
-            lower_start.push(nl);
-            upper_start.push(nu);
-            nl += (k + b + 1).min(n) - (k + 1);
-            nu += k - k.saturating_sub(b);
-        }
-        lower_start.push(nl);
-        upper_start.push(nu);
+        // Column storage makes both substitutions axpy updates, which vectorise (a row-wise
+        // dot product is a reduction the compiler may not reorder).
+        let w = b.div_ceil(4) * 4;
         let mut lu = Self {
+            arch: Arch::new(),
             n,
             b,
+            w,
             work: vec![0.0; n * (2 * b + 1)],
             diag: vec![0.0; n],
-            lower: vec![0.0; nl],
-            lower_start,
-            upper: vec![0.0; nu],
-            upper_start,
+            lower: vec![0.0; n * (w + 1)],
+            upper: vec![0.0; n * (w + 1)],
             inv_diag: vec![0.0; n],
         };
         lu.refactor(a)?;
@@ -164,6 +278,11 @@ impl BandLu {
     /// The half-bandwidth b.
     pub fn bandwidth(&self) -> usize {
         self.b
+    }
+
+    /// The padding on either side of the vector [`Self::solve_padded`] takes.
+    pub fn padding(&self) -> usize {
+        self.w + 1
     }
 
     /// Factor a new matrix of the same size and band in place, without allocating. On an
@@ -202,38 +321,121 @@ impl BandLu {
                 }
             }
         }
+        let s = self.w + 1;
+        self.lower.fill(0.0);
+        self.upper.fill(0.0);
         for k in 0..n {
-            for (p, i) in (self.lower_start[k]..).zip(k + 1..(k + b + 1).min(n)) {
-                self.lower[p] = data[i * w + k + b - i];
+            for i in k + 1..(k + b + 1).min(n) {
+                self.lower[k * s + i - k - 1] = data[i * w + k + b - i];
             }
-            for (p, i) in (self.upper_start[k]..).zip(k.saturating_sub(b)..k) {
-                self.upper[p] = data[i * w + k + b - i];
+            for i in k.saturating_sub(b)..k {
+                self.upper[k * s + s + i - k] = data[i * w + k + b - i];
             }
             self.inv_diag[k] = 1.0 / data[k * w + b];
         }
         Ok(())
     }
 
-    /// Solve `A x = r` in place.
+    /// Solve `A x = r` in place (x has n entries).
     pub fn solve_in_place(&self, x: &mut [f64]) {
-        let n = self.n;
+        let (n, b, s) = (self.n, self.b, self.w + 1);
         for k in 0..n {
-            let l = &self.lower[self.lower_start[k]..self.lower_start[k + 1]];
-            let (head, tail) = x.split_at_mut(k + 1);
-            let xk = head[k];
-            for (xi, lik) in tail.iter_mut().zip(l) {
+            let xk = x[k];
+            let top = (k + b + 1).min(n);
+            let l = &self.lower[k * s..k * s + top - k - 1];
+            for (xi, lik) in x[k + 1..top].iter_mut().zip(l) {
                 *xi -= lik * xk;
             }
         }
         for k in (0..n).rev() {
-            let u = &self.upper[self.upper_start[k]..self.upper_start[k + 1]];
             x[k] *= self.inv_diag[k];
             let xk = x[k];
-            let k0 = k - u.len();
+            let k0 = k.saturating_sub(b);
+            let u = &self.upper[k * s + s + k0 - k..k * s + s];
             for (xi, uik) in x[k0..k].iter_mut().zip(u) {
                 *xi -= uik * xk;
             }
         }
+    }
+
+    /// Solve `A x = r` in place for x held in `xp[p..p + n]`, `p = `[`Self::padding`], with
+    /// `xp.len() >= n + 2 p` (what the padding holds on return is unspecified). The same
+    /// operations per entry, in the same order, as [`Self::solve_in_place`], two columns at a
+    /// time over the padded columns, in the widest vectors of the processor: the padding's
+    /// zero entries subtract `0 x_k`, which leaves every entry as it was (but for the sign of
+    /// a zero).
+    pub fn solve_padded(&self, xp: &mut [f64]) {
+        self.arch.dispatch(Sweeps { lu: self, x: xp });
+    }
+
+    /// The two sweeps of [`Self::solve_padded`] in the vector width of `simd`.
+    #[inline(always)]
+    fn sweeps<S: Simd>(&self, simd: S, xp: &mut [f64]) {
+        let (n, w) = (self.n, self.w);
+        let s = w + 1;
+        let (p, lower, upper) = (s, &self.lower[..n * s], &self.upper[..n * s]);
+        let x = &mut xp[..n + 2 * p];
+        // Forward with L, columns k and k + 1: row k + 1 from column k, then rows
+        // k + 2 ..= k + 1 + w from both, column k first.
+        let mut k = 0;
+        while k + 1 < n {
+            let (lk, lk1) = lower[k * s..(k + 2) * s].split_at(s);
+            let x0 = x[p + k];
+            let x1 = x[p + k + 1] - lk[0] * x0;
+            x[p + k + 1] = x1;
+            let rows = &mut x[p + k + 2..p + k + 2 + w];
+            two_columns(simd, rows, &lk[1..1 + w], &lk1[..w], x0, x1);
+            k += 2;
+        }
+        // Column n - 1 of L (n odd) has no rows. Backward with U, columns hi and lo = hi - 1:
+        // row lo from column hi, then rows lo - w ..= lo - 1 from both, column hi first.
+        let mut k = n;
+        while k >= 2 {
+            let (hi, lo) = (k - 1, k - 2);
+            let (ul, uh) = upper[lo * s..(hi + 1) * s].split_at(s);
+            let xh = x[p + hi] * self.inv_diag[hi];
+            x[p + hi] = xh;
+            let xl = (x[p + lo] - uh[w] * xh) * self.inv_diag[lo];
+            x[p + lo] = xl;
+            let rows = &mut x[p + lo - w..p + lo];
+            two_columns(simd, rows, &uh[..w], &ul[1..1 + w], xh, xl);
+            k -= 2;
+        }
+        if k == 1 {
+            x[p] *= self.inv_diag[0];
+        }
+    }
+}
+
+/// The sweeps of one solve as an operation for the widest vectors the processor has.
+struct Sweeps<'a> {
+    lu: &'a BandLu,
+    x: &'a mut [f64],
+}
+
+impl WithSimd for Sweeps<'_> {
+    type Output = ();
+
+    #[inline(always)]
+    fn with_simd<S: Simd>(self, simd: S) {
+        self.lu.sweeps(simd, self.x);
+    }
+}
+
+/// `r = (r - a x0) - c x1`, entry by entry (a, c as long as r): separate products and
+/// differences, never fused, so that every vector width gives the same bits.
+#[inline(always)]
+fn two_columns<S: Simd>(simd: S, r: &mut [f64], a: &[f64], c: &[f64], x0: f64, x1: f64) {
+    let (rv, rt) = S::as_mut_simd_f64s(r);
+    let (av, at) = S::as_simd_f64s(a);
+    let (cv, ct) = S::as_simd_f64s(c);
+    let (x0v, x1v) = (simd.splat_f64s(x0), simd.splat_f64s(x1));
+    for ((r, a), c) in rv.iter_mut().zip(av).zip(cv) {
+        let t = simd.sub_f64s(*r, simd.mul_f64s(*a, x0v));
+        *r = simd.sub_f64s(t, simd.mul_f64s(*c, x1v));
+    }
+    for ((r, a), c) in rt.iter_mut().zip(at).zip(ct) {
+        *r = (*r - a * x0) - c * x1;
     }
 }
 

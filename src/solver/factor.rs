@@ -8,10 +8,18 @@
 //! gyroscopic correction `S^-1 (-(1 + alpha) dD1 v_est + alpha dD0 v0)`, `v_est = v0 + h a0`,
 //! when the actual speeds differ from the factorised ones (its error is second order in h
 //! times the relative speed difference).
+//!
+//! Everything of the step lives in that order: the predictor's vectors, the rows of
+//! `[K | D]` (one pass over `[x; y]`), the padded banded solve, and `S^-1 B` stored in panels
+//! of four rows, so that `u1 = ut - z + sum_c (S^-1 B)_c t_c` over the nonzero load terms
+//! `t_c` (q, then the elements' forces) is one pass that also checks the result; the state is
+//! gathered from the caller's order at the start and scattered back when a step is accepted.
+//! Each entry sees the same operations in the same order as the plain kernels, so the
+//! results do not depend on this layout.
 
 use faer::Mat;
 
-use super::band::{BandLu, Csr, PivotError, reverse_cuthill_mckee};
+use super::band::{BandLu, Csr, PivotError, StiffDamp, reverse_cuthill_mckee};
 use super::system::{Hht, LinearSystem};
 
 /// The effective matrix could not be factorised for the step h.
@@ -40,15 +48,24 @@ pub struct Factorization {
     perm: Vec<usize>,
     pos: Vec<usize>,
     lu: BandLu,
-    k: Csr,
-    /// `D = C + Omega_L G_LP + Omega_H G_HP` at the factorised speeds.
-    d: Csr,
+    /// The rows of `[K | D]`, `D = C + Omega_L G_LP + Omega_H G_HP` at the factorised speeds,
+    /// in the factorised order.
+    kd: StiffDamp,
+    /// G_LP and G_HP in the factorised order.
     g_lp: Csr,
     g_hp: Csr,
-    /// `S^-1 B`, n x m.
-    pb: Mat<f64>,
+    /// `S^-1 B` in the factorised order, in panels of four rows: entry (r, c) at
+    /// `(r / 4 * m + c) * 4 + r % 4`, the rows past n zero.
+    pb: Vec<f64>,
+    /// Load columns m.
+    m: usize,
     /// A column buffer for refactorisation.
     col: Vec<f64>,
+}
+
+/// Rows of the panels of `S^-1 B`: n rounded up to a multiple of 4.
+fn panel_rows(n: usize) -> usize {
+    n.div_ceil(4) * 4
 }
 
 /// The coefficients `c0 = 1 / (beta h^2)`, `c1 = gamma / (beta h)` of the HHT relations.
@@ -100,17 +117,22 @@ impl Factorization {
         let d_pattern = |i: usize, j: usize| {
             sys.c[(i, j)] != 0.0 || sys.g_lp[(i, j)] != 0.0 || sys.g_hp[(i, j)] != 0.0
         };
+        // 32-bit indices hold any system whose dense n x n matrices fit in memory; one that
+        // does not fit them cannot be stepped either.
+        let kd = StiffDamp::new(&csr(sys.k), &Csr::from_fn(n, n, d_pattern, d), &perm, &pos)
+            .ok_or(FactorError::NotFinite { h })?;
+        let m = sys.b.ncols();
         let mut f = Self {
             h,
             omega,
+            lu,
+            kd,
+            g_lp: csr(sys.g_lp).permuted(&perm, &pos),
+            g_hp: csr(sys.g_hp).permuted(&perm, &pos),
             perm,
             pos,
-            lu,
-            k: csr(sys.k),
-            d: Csr::from_fn(n, n, d_pattern, d),
-            g_lp: csr(sys.g_lp),
-            g_hp: csr(sys.g_hp),
-            pb: Mat::zeros(n, sys.b.ncols()),
+            pb: vec![0.0; panel_rows(n) * m],
+            m,
             col: vec![0.0; n],
         };
         f.solve_b(sys.b)?;
@@ -124,11 +146,11 @@ impl Factorization {
                 self.col[new] = b[(old, c)];
             }
             self.lu.solve_in_place(&mut self.col);
-            for (new, &old) in self.perm.iter().enumerate() {
-                self.pb[(old, c)] = self.col[new];
+            for (r, &v) in self.col.iter().enumerate() {
+                self.pb[(r / 4 * self.m + c) * 4 + r % 4] = v;
             }
         }
-        if self.pb.as_ref().norm_max().is_nan() {
+        if self.pb.iter().any(|v| v.is_nan()) {
             return Err(FactorError::NotFinite { h: self.h });
         }
         Ok(())
@@ -158,7 +180,7 @@ impl Factorization {
         // Mark the speeds unusable until all of it is done.
         self.h = f64::NAN;
         factored.map_err(|e| pivot_error(h, &self.perm, e))?;
-        self.d.refill(d);
+        self.kd.refill_d(&self.perm, d);
         self.solve_b(sys.b)
             .map_err(|_| FactorError::NotFinite { h })?;
         self.h = h;
@@ -185,18 +207,14 @@ impl Factorization {
         self.lu.bandwidth()
     }
 
-    /// `S^-1 B`.
-    pub(super) fn pb(&self) -> &Mat<f64> {
-        &self.pb
-    }
-
-    /// Column c of `S^-1 B`.
-    pub(super) fn pb_col(&self, c: usize) -> &[f64] {
-        self.pb.col_as_slice(c)
+    /// The linear part of the step last predicted into `ws`, for the condensed iteration.
+    pub(super) fn linear_part<'a>(&'a self, ws: &'a Predictor) -> LinearPart<'a> {
+        LinearPart { f: self, ws }
     }
 
     /// `u_lin` of the step from (u0, v0, a0) with the load combination q, from speeds0 to
-    /// speeds1 (see the module header); `ut`, `vt` and `u_lin` land in `ws`.
+    /// speeds1 (see the module header), in `ws`: `ut`, `vt`, the solved `z` and the load terms
+    /// of q (its nonzero entries, in column order).
     #[allow(clippy::too_many_arguments)]
     pub(super) fn predict(
         &self,
@@ -209,21 +227,22 @@ impl Factorization {
         speeds0: [f64; 2],
         speeds1: [f64; 2],
     ) {
-        let n = u0.len();
+        let n = self.perm.len();
         let h = self.h;
         let (beta, gamma, alpha) = (hht.beta(), hht.gamma(), hht.alpha);
-        for i in 0..n {
+        let (xs, ys) = ws.xy.split_at_mut(n);
+        for (r, &i) in self.perm.iter().enumerate() {
             let (u, v, a) = (u0[i], v0[i], a0[i]);
             let ut = u + h * v + h * h * (0.5 - beta) * a;
             let vt = v + h * (1.0 - gamma) * a;
-            ws.ut[i] = ut;
-            ws.vt[i] = vt;
-            ws.x[i] = (1.0 + alpha) * ut - alpha * u;
-            ws.y[i] = (1.0 + alpha) * vt - alpha * v;
-            ws.w[i] = 0.0;
+            ws.ut[r] = ut;
+            ws.vt[r] = vt;
+            xs[r] = (1.0 + alpha) * ut - alpha * u;
+            ys[r] = (1.0 + alpha) * vt - alpha * v;
         }
-        self.k.mul_add(&ws.x, 1.0, &mut ws.w);
-        self.d.mul_add(&ws.y, 1.0, &mut ws.w);
+        let p = self.lu.padding();
+        let w = &mut ws.z[p..p + n];
+        self.kd.apply(&ws.xy, w);
         let d_lp = (speeds1[0] - self.omega[0], speeds0[0] - self.omega[0]);
         let d_hp = (speeds1[1] - self.omega[1], speeds0[1] - self.omega[1]);
         for (g, (d1, d0)) in [(&self.g_lp, d_lp), (&self.g_hp, d_hp)] {
@@ -231,26 +250,128 @@ impl Factorization {
                 continue;
             }
             // w -= correction force, i.e. w += G ((1 + alpha) d1 v_est - alpha d0 v0).
-            for i in 0..n {
+            for (c, &i) in ws.corr.iter_mut().zip(&self.perm) {
                 let vest = v0[i] + h * a0[i];
-                ws.corr[i] = (1.0 + alpha) * d1 * vest - alpha * d0 * v0[i];
+                *c = (1.0 + alpha) * d1 * vest - alpha * d0 * v0[i];
             }
-            g.mul_add(&ws.corr, 1.0, &mut ws.w);
+            g.mul_add(&ws.corr, 1.0, w);
         }
-        for (new, &old) in self.perm.iter().enumerate() {
-            ws.z[new] = ws.w[old];
-        }
-        self.lu.solve_in_place(&mut ws.z);
-        for i in 0..n {
-            ws.u_lin[i] = ws.ut[i] - ws.z[self.pos[i]];
-        }
-        for (c, &qc) in q.iter().enumerate() {
-            if qc != 0.0 {
-                for (o, p) in ws.u_lin.iter_mut().zip(self.pb.col_as_slice(c)) {
-                    *o += p * qc;
+        self.lu.solve_padded(&mut ws.z);
+        ws.terms.clear();
+        ws.terms.extend(
+            q.iter()
+                .enumerate()
+                .filter(|(_, q)| **q != 0.0)
+                .map(|(c, q)| (c, *q)),
+        );
+    }
+
+    /// `u1 = ut - z + sum_c (S^-1 B)_c t_c` over `ws`'s load terms, into `ws`; `Err` with the
+    /// largest magnitude (NaN ignored) if it is not finite or exceeds `limit`.
+    pub(super) fn correct(&self, ws: &mut Predictor, limit: f64) -> Result<(), f64> {
+        let n = self.perm.len();
+        let p = self.lu.padding();
+        let m = self.m;
+        // Not finite or beyond the limit: `!(|u| <= limit)` with a finite limit.
+        let limit = limit.min(f64::MAX);
+        let mut bad = false;
+        let blocks = ws.u1.chunks_exact_mut(4).zip(ws.ut.chunks_exact(4));
+        for (b, ((u1, ut), z)) in blocks.zip(ws.z[p..].chunks_exact(4)).enumerate() {
+            let panel = &self.pb[b * m * 4..(b + 1) * m * 4];
+            let mut acc = [0.0; 4];
+            for l in 0..4 {
+                acc[l] = ut[l] - z[l];
+            }
+            for &(c, t) in &ws.terms {
+                let col = &panel[c * 4..c * 4 + 4];
+                for l in 0..4 {
+                    acc[l] += col[l] * t;
                 }
             }
+            u1.copy_from_slice(&acc);
+            // The rows past n (zero) pass.
+            for a in acc {
+                bad |= a.is_nan() || a.abs() > limit;
+            }
         }
+        if bad {
+            let mut max_u: f64 = 0.0;
+            let mut finite = true;
+            for &u in &ws.u1[..n] {
+                finite &= u.is_finite();
+                max_u = max_u.max(u.abs());
+            }
+            if !finite || max_u > limit {
+                return Err(max_u);
+            }
+        }
+        Ok(())
+    }
+
+    /// The accepted step from `ws` into the caller's order: `u = u1`, `a = c0 (u1 - ut)`,
+    /// `v = vt + gamma h a`.
+    pub(super) fn accept(
+        &self,
+        ws: &Predictor,
+        c0: f64,
+        gamma_h: f64,
+        u: &mut [f64],
+        v: &mut [f64],
+        a: &mut [f64],
+    ) {
+        for (((u, v), a), &r) in u
+            .iter_mut()
+            .zip(v.iter_mut())
+            .zip(a.iter_mut())
+            .zip(&self.pos)
+        {
+            let (u1, t) = (ws.u1[r], ws.ut[r]);
+            *u = u1;
+            *a = c0 * (u1 - t);
+            *v = ws.vt[r] + gamma_h * *a;
+        }
+    }
+}
+
+/// The linear part of a step at the caller's DOFs: what the condensed iteration reads.
+pub(super) struct LinearPart<'a> {
+    f: &'a Factorization,
+    ws: &'a Predictor,
+}
+
+impl LinearPart<'_> {
+    /// The number of DOFs n.
+    pub fn order(&self) -> usize {
+        self.f.perm.len()
+    }
+
+    /// The number of load columns m.
+    pub fn columns(&self) -> usize {
+        self.f.m
+    }
+
+    /// Entry (i, c) of `S^-1 B`.
+    pub fn pb(&self, i: usize, c: usize) -> f64 {
+        let r = self.f.pos[i];
+        self.f.pb[(r / 4 * self.f.m + c) * 4 + r % 4]
+    }
+
+    /// `u_lin[i] = ut[i] - z[i] + sum_c (S^-1 B)_ic q_c`.
+    pub fn u_lin(&self, i: usize) -> f64 {
+        let r = self.f.pos[i];
+        let mut u = self.ws.ut[r] - self.ws.z[self.f.lu.padding() + r];
+        for &(c, q) in &self.ws.terms {
+            u += self.pb(i, c) * q;
+        }
+        u
+    }
+
+    pub fn ut(&self, i: usize) -> f64 {
+        self.ws.ut[self.f.pos[i]]
+    }
+
+    pub fn vt(&self, i: usize) -> f64 {
+        self.ws.vt[self.f.pos[i]]
     }
 }
 
@@ -264,32 +385,42 @@ fn pivot_error(h: f64, perm: &[usize], e: PivotError) -> FactorError {
     }
 }
 
-/// Preallocated vectors of the linear part of a step (n each).
+/// Preallocated vectors of the linear part of a step, in the factorised order.
 #[derive(Debug, Clone)]
 pub(super) struct Predictor {
-    pub ut: Vec<f64>,
-    pub vt: Vec<f64>,
-    /// The part of u1 that does not depend on the nonlinear forces.
-    pub u_lin: Vec<f64>,
-    x: Vec<f64>,
-    y: Vec<f64>,
-    w: Vec<f64>,
+    /// `ut`, `vt` and `u1` (n rounded up to 4, the rows past n zero).
+    ut: Vec<f64>,
+    vt: Vec<f64>,
+    u1: Vec<f64>,
+    /// `[x; y]` (2n).
+    xy: Vec<f64>,
+    /// The banded solve's vector, padded on both sides ([`BandLu::padding`]).
     z: Vec<f64>,
     corr: Vec<f64>,
+    /// The nonzero load terms `(column, coefficient)` of `u1`.
+    terms: Vec<(usize, f64)>,
 }
 
 impl Predictor {
-    pub fn new(n: usize) -> Self {
-        let z = || vec![0.0; n];
+    /// For the factorisations of this system (all share the ordering and the bandwidth), with
+    /// room for `terms` load terms (the load columns and every element's coordinates).
+    pub fn new(f: &Factorization, terms: usize) -> Self {
+        let n = f.perm.len();
+        let np = panel_rows(n);
+        let z = |len: usize| vec![0.0; len];
         Self {
-            ut: z(),
-            vt: z(),
-            u_lin: z(),
-            x: z(),
-            y: z(),
-            w: z(),
-            z: z(),
-            corr: z(),
+            ut: z(np),
+            vt: z(np),
+            u1: z(np),
+            xy: z(f.kd.input_len()),
+            z: z(np + 2 * f.lu.padding()),
+            corr: z(n),
+            terms: Vec::with_capacity(terms),
         }
+    }
+
+    /// Add the load term `coef` of column c to `u1`.
+    pub fn add_term(&mut self, c: usize, coef: f64) {
+        self.terms.push((c, coef));
     }
 }

@@ -21,10 +21,9 @@
 
 use std::ops::Range;
 
-use faer::Mat;
-
 use super::dense::{gemm, gemv, lu_in_place, lu_solve, norm};
 use super::element::{ElementContext, ElementResponse, LocalMotion, NonlinearElement};
+use super::factor::LinearPart;
 
 /// Newton iterations allowed per step before the step is refused.
 pub const NEWTON_MAX_ITER: usize = 40;
@@ -143,16 +142,12 @@ struct Responses {
 
 /// What the iteration needs from the linear part of the step.
 pub(super) struct Linear<'a> {
-    /// `S^-1 B` (n x load columns).
-    pub pb: &'a Mat<f64>,
+    /// `S^-1 B`, `u_lin`, `ut` and `vt` at the DOFs.
+    pub part: LinearPart<'a>,
     /// `1 + alpha`, `c0`, `c1`.
     pub a1: f64,
     pub c0: f64,
     pub c1: f64,
-    /// `u_lin`, `ut`, `vt` (n each).
-    pub u_lin: &'a [f64],
-    pub ut: &'a [f64],
-    pub vt: &'a [f64],
     /// The load amplitudes at the start of the step.
     pub p0: &'a [f64],
     /// Whether an element acted at the start of the step.
@@ -266,13 +261,13 @@ impl Condensed {
         ctx: &ElementContext,
         elements: &mut [&mut dyn NonlinearElement],
     ) -> Result<(), NewtonError> {
-        let (n, cols) = (lin.pb.nrows(), lin.pb.ncols());
+        let (n, cols) = (lin.part.order(), lin.part.columns());
         self.prepare(elements.iter().map(|e| &**e), n, cols)?;
         let m = self.union.dofs.len();
         for (u, &i) in self.union.dofs.iter().enumerate() {
-            self.z_lin[u] = lin.u_lin[i];
-            self.ut[u] = lin.ut[i];
-            self.vt[u] = lin.vt[i];
+            self.z_lin[u] = lin.part.u_lin(i);
+            self.ut[u] = lin.part.ut(i);
+            self.vt[u] = lin.part.vt(i);
         }
         let forces_before = (0..self.union.elements()).any(|e| {
             let col0 = self.union.columns[e];
@@ -357,10 +352,10 @@ impl Condensed {
         let m = self.union.dofs.len();
         for e in 0..self.union.elements() {
             for (j, k) in self.union.coords(e).enumerate() {
-                let pb = lin.pb.col_as_slice(self.union.columns[e] + j);
+                let c = self.union.columns[e] + j;
                 let col = &mut self.p[k * m..(k + 1) * m];
                 for (pu, &i) in col.iter_mut().zip(&self.union.dofs) {
-                    *pu = pb[i] * lin.a1;
+                    *pu = lin.part.pb(i, c) * lin.a1;
                 }
             }
         }

@@ -123,12 +123,14 @@ impl Integrator {
         let f = Factorization::new(sys, settings.hht, h, omega).map_err(StepError::Factor)?;
         let (n, m) = (sys.m.nrows(), sys.b.ncols());
         let newton = Condensed::new(elements, n, m)?;
+        let terms = m + elements.iter().map(|e| e.dofs().len()).sum::<usize>();
+        let ws = Predictor::new(&f, terms);
         Ok(Self {
             settings,
             // The second slot, so that later refactorisations reuse memory.
             cache: [f.clone(), f],
             lru: 1,
-            ws: Predictor::new(n),
+            ws,
             newton,
             q: vec![0.0; m],
             p_next: Mat::zeros(m, 1),
@@ -241,13 +243,10 @@ impl Integrator {
 
         if !elements.is_empty() {
             let lin = super::newton::Linear {
-                pb: f.pb(),
+                part: f.linear_part(&self.ws),
                 a1: 1.0 + alpha,
                 c0,
                 c1,
-                u_lin: &self.ws.u_lin,
-                ut: &self.ws.ut,
-                vt: &self.ws.vt,
                 p0: x.p.col_as_slice(0),
                 acted: step.acted,
             };
@@ -267,39 +266,23 @@ impl Integrator {
                 for (j, &g) in self.newton.forces(e).iter().enumerate() {
                     let gj = (1.0 + alpha) * g;
                     if gj != 0.0 {
-                        for (o, p) in self.ws.u_lin.iter_mut().zip(f.pb_col(col + j)) {
-                            *o += p * gj;
-                        }
+                        self.ws.add_term(col + j, gj);
                     }
                 }
             }
         }
 
         // Accept only a finite, bounded step: a refused one leaves the state untouched.
-        let mut max_u: f64 = 0.0;
-        let mut finite = true;
-        for &u in &self.ws.u_lin {
-            finite &= u.is_finite();
-            max_u = max_u.max(u.abs());
-        }
-        if !finite || max_u > self.settings.max_displacement {
-            return Err(StepError::Diverged {
-                max_displacement: max_u,
-            });
-        }
-        let (ul, ut, vt) = (&self.ws.u_lin, &self.ws.ut, &self.ws.vt);
-        x.u.col_as_slice_mut(0).copy_from_slice(ul);
-        for ((a, u), t) in x.a.col_as_slice_mut(0).iter_mut().zip(ul).zip(ut) {
-            *a = c0 * (u - t);
-        }
-        for ((v, t), a) in
-            x.v.col_as_slice_mut(0)
-                .iter_mut()
-                .zip(vt)
-                .zip(x.a.col_as_slice(0))
-        {
-            *v = t + gamma * h * a;
-        }
+        f.correct(&mut self.ws, self.settings.max_displacement)
+            .map_err(|max_displacement| StepError::Diverged { max_displacement })?;
+        f.accept(
+            &self.ws,
+            c0,
+            gamma * h,
+            x.u.col_as_slice_mut(0),
+            x.v.col_as_slice_mut(0),
+            x.a.col_as_slice_mut(0),
+        );
         std::mem::swap(&mut x.p, &mut self.p_next);
         Ok(())
     }
