@@ -180,7 +180,7 @@ impl Factorization {
         // Mark the speeds unusable until all of it is done.
         self.h = f64::NAN;
         factored.map_err(|e| pivot_error(h, &self.perm, e))?;
-        self.kd.refill_d(&self.perm, d);
+        self.kd.refill_d(d);
         self.solve_b(sys.b)
             .map_err(|_| FactorError::NotFinite { h })?;
         self.h = h;
@@ -272,7 +272,7 @@ impl Factorization {
         let n = self.perm.len();
         let p = self.lu.padding();
         let m = self.m;
-        // Not finite or beyond the limit: `!(|u| <= limit)` with a finite limit.
+        // Not finite or beyond the limit: NaN, or beyond a finite limit.
         let limit = limit.min(f64::MAX);
         let mut bad = false;
         let blocks = ws.u1.chunks_exact_mut(4).zip(ws.ut.chunks_exact(4));
