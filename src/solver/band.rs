@@ -354,6 +354,11 @@ impl BandLu {
         self.b
     }
 
+    /// The vector instructions the solves use.
+    pub fn arch(&self) -> Arch {
+        self.arch
+    }
+
     /// The padding on either side of the vector [`Self::solve_padded`] takes.
     pub fn padding(&self) -> usize {
         self.w + 1

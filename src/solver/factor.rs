@@ -18,6 +18,7 @@
 //! results do not depend on this layout.
 
 use faer::Mat;
+use faer::traits::pulp::{Simd, WithSimd};
 
 use super::band::{BandLu, Csr, PivotError, StiffDamp, reverse_cuthill_mckee};
 use super::system::{Hht, LinearSystem};
@@ -270,31 +271,10 @@ impl Factorization {
     /// largest magnitude (NaN ignored) if it is not finite or exceeds `limit`.
     pub(super) fn correct(&self, ws: &mut Predictor, limit: f64) -> Result<(), f64> {
         let n = self.perm.len();
-        let p = self.lu.padding();
-        let m = self.m;
-        // Not finite or beyond the limit: NaN, or beyond a finite limit.
+        // Finite and within the limit: `|u| <= limit` with a finite limit (false for NaN).
         let limit = limit.min(f64::MAX);
-        let mut bad = false;
-        let blocks = ws.u1.chunks_exact_mut(4).zip(ws.ut.chunks_exact(4));
-        for (b, ((u1, ut), z)) in blocks.zip(ws.z[p..].chunks_exact(4)).enumerate() {
-            let panel = &self.pb[b * m * 4..(b + 1) * m * 4];
-            let mut acc = [0.0; 4];
-            for l in 0..4 {
-                acc[l] = ut[l] - z[l];
-            }
-            for &(c, t) in &ws.terms {
-                let col = &panel[c * 4..c * 4 + 4];
-                for l in 0..4 {
-                    acc[l] += col[l] * t;
-                }
-            }
-            u1.copy_from_slice(&acc);
-            // The rows past n (zero) pass.
-            for a in acc {
-                bad |= a.is_nan() || a.abs() > limit;
-            }
-        }
-        if bad {
+        let ok = self.lu.arch().dispatch(Correct { f: self, ws, limit });
+        if !ok {
             let mut max_u: f64 = 0.0;
             let mut finite = true;
             for &u in &ws.u1[..n] {
@@ -306,6 +286,34 @@ impl Factorization {
             }
         }
         Ok(())
+    }
+
+    /// The pass of [`Self::correct`]: `u1` by panels of four rows; whether every row is
+    /// finite and within `limit` (the rows past n are zero).
+    #[inline(always)]
+    fn correct_panels(&self, ws: &mut Predictor, limit: f64) -> bool {
+        let p = self.lu.padding();
+        let m = self.m;
+        let mut ok = true;
+        let blocks = ws.u1.chunks_exact_mut(4).zip(ws.ut.chunks_exact(4));
+        let panels = self.pb.chunks_exact(4 * m);
+        for (((u1, ut), z), panel) in blocks.zip(ws.z[p..].chunks_exact(4)).zip(panels) {
+            let mut acc = [0.0; 4];
+            for l in 0..4 {
+                acc[l] = ut[l] - z[l];
+            }
+            for &(c, t) in &ws.terms {
+                let col = &panel[4 * c..4 * c + 4];
+                for l in 0..4 {
+                    acc[l] += col[l] * t;
+                }
+            }
+            u1.copy_from_slice(&acc);
+            for a in acc {
+                ok &= a.abs() <= limit;
+            }
+        }
+        ok
     }
 
     /// The accepted step from `ws` into the caller's order: `u = u1`, `a = c0 (u1 - ut)`,
@@ -330,6 +338,23 @@ impl Factorization {
             *a = c0 * (u1 - t);
             *v = ws.vt[r] + gamma_h * *a;
         }
+    }
+}
+
+/// [`Factorization::correct`]'s pass as an operation for the widest vectors the processor
+/// has.
+struct Correct<'a> {
+    f: &'a Factorization,
+    ws: &'a mut Predictor,
+    limit: f64,
+}
+
+impl WithSimd for Correct<'_> {
+    type Output = bool;
+
+    #[inline(always)]
+    fn with_simd<S: Simd>(self, _simd: S) -> bool {
+        self.f.correct_panels(self.ws, self.limit)
     }
 }
 
