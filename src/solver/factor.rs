@@ -231,15 +231,19 @@ impl Factorization {
         let n = self.perm.len();
         let h = self.h;
         let (beta, gamma, alpha) = (hht.beta(), hht.gamma(), hht.alpha);
-        let (xs, ys) = ws.xy.split_at_mut(n);
-        for (r, &i) in self.perm.iter().enumerate() {
-            let (u, v, a) = (u0[i], v0[i], a0[i]);
-            let ut = u + h * v + h * h * (0.5 - beta) * a;
-            let vt = v + h * (1.0 - gamma) * a;
-            ws.ut[r] = ut;
-            ws.vt[r] = vt;
-            xs[r] = (1.0 + alpha) * ut - alpha * u;
-            ys[r] = (1.0 + alpha) * vt - alpha * v;
+        // The state in the factorised order, then the predictors in one pass over it.
+        let gathered = ws.u0.iter_mut().zip(&mut ws.v0).zip(&mut ws.a0);
+        for (((u, v), a), &i) in gathered.zip(&self.perm) {
+            (*u, *v, *a) = (u0[i], v0[i], a0[i]);
+        }
+        let (xs, ys) = ws.xy[..2 * n].split_at_mut(n);
+        let ends = ws.ut.iter_mut().zip(&mut ws.vt).zip(xs.iter_mut().zip(ys));
+        let starts = ws.u0.iter().zip(&ws.v0).zip(&ws.a0);
+        for (((ut, vt), (x, y)), ((&u, &v), &a)) in ends.zip(starts) {
+            *ut = u + h * v + h * h * (0.5 - beta) * a;
+            *vt = v + h * (1.0 - gamma) * a;
+            *x = (1.0 + alpha) * *ut - alpha * u;
+            *y = (1.0 + alpha) * *vt - alpha * v;
         }
         let p = self.lu.padding();
         let w = &mut ws.z[p..p + n];
@@ -251,9 +255,9 @@ impl Factorization {
                 continue;
             }
             // w -= correction force, i.e. w += G ((1 + alpha) d1 v_est - alpha d0 v0).
-            for (c, &i) in ws.corr.iter_mut().zip(&self.perm) {
-                let vest = v0[i] + h * a0[i];
-                *c = (1.0 + alpha) * d1 * vest - alpha * d0 * v0[i];
+            for ((c, &v), &a) in ws.corr.iter_mut().zip(&ws.v0).zip(&ws.a0) {
+                let vest = v + h * a;
+                *c = (1.0 + alpha) * d1 * vest - alpha * d0 * v;
             }
             g.mul_add(&ws.corr, 1.0, w);
         }
@@ -422,6 +426,10 @@ pub(super) struct Predictor {
     /// The banded solve's vector, padded on both sides ([`BandLu::padding`]).
     z: Vec<f64>,
     corr: Vec<f64>,
+    /// The state at the start of the step (n each).
+    u0: Vec<f64>,
+    v0: Vec<f64>,
+    a0: Vec<f64>,
     /// The nonzero load terms `(column, coefficient)` of `u1`.
     terms: Vec<(usize, f64)>,
 }
@@ -440,6 +448,9 @@ impl Predictor {
             xy: z(f.kd.input_len()),
             z: z(np + 2 * f.lu.padding()),
             corr: z(n),
+            u0: z(n),
+            v0: z(n),
+            a0: z(n),
             terms: Vec::with_capacity(terms),
         }
     }
