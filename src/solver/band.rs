@@ -449,8 +449,8 @@ impl BandLu {
 
     /// The two sweeps of [`Self::solve_padded`] in the vector width of `simd`.
     #[inline(always)]
-    fn sweeps<S: Simd>(&self, simd: S, xp: &mut [f64]) {
-        let (n, w) = (self.n, self.w);
+    fn sweeps<S: Simd>(&self, simd: S, xp: &mut [f64], w: usize) {
+        let n = self.n;
         let s = w + 1;
         let (p, lower, upper) = (s, &self.lower[..n * s], &self.upper[..n * s]);
         let x = &mut xp[..n + 2 * p];
@@ -497,7 +497,17 @@ impl WithSimd for Sweeps<'_> {
 
     #[inline(always)]
     fn with_simd<S: Simd>(self, simd: S) {
-        self.lu.sweeps(simd, self.x);
+        // A copy for each common padded bandwidth, so that the compiler unrolls the
+        // fixed-length row updates.
+        macro_rules! widths {
+            ($($w:literal)*) => {
+                match self.lu.w {
+                    $($w => self.lu.sweeps(simd, self.x, $w),)*
+                    w => self.lu.sweeps(simd, self.x, w),
+                }
+            };
+        }
+        widths!(4 8 12 16 20 24 28 32)
     }
 }
 

@@ -23,8 +23,9 @@
 //! The tests pin these bit for bit against nalgebra on random matrices of orders 1 to 20.
 
 /// Run `$f(n)` with n as a constant for the small orders the iteration meets (the contact's
-/// five coordinates, the unbalance coupling's three), so that the compiler unrolls that copy
-/// of the kernel; the operations and their order are the same in every copy.
+/// five coordinates, the unbalance coupling's three per disc, their union), so that the
+/// compiler unrolls that copy of the kernel; the operations and their order are the same in
+/// every copy.
 macro_rules! sized {
     ($n:expr, $f:expr) => {{
         let mut f = $f;
@@ -37,6 +38,18 @@ macro_rules! sized {
             6 => f(6),
             7 => f(7),
             8 => f(8),
+            9 => f(9),
+            10 => f(10),
+            11 => f(11),
+            12 => f(12),
+            13 => f(13),
+            14 => f(14),
+            15 => f(15),
+            16 => f(16),
+            17 => f(17),
+            18 => f(18),
+            19 => f(19),
+            20 => f(20),
             n => f(n),
         }
     }};
@@ -46,11 +59,7 @@ macro_rules! sized {
 #[inline]
 pub fn gemv(y: &mut [f64], a: &[f64], x: &[f64]) {
     let (rows, cols) = (y.len(), x.len());
-    if rows == cols {
-        sized!(rows, |n| gemv_sized(y, a, x, n, n))
-    } else {
-        gemv_sized(y, a, x, rows, cols)
-    }
+    sized!(rows, |r| gemv_sized(y, a, x, r, cols))
 }
 
 #[inline(always)]
@@ -77,6 +86,11 @@ fn gemv_sized(y: &mut [f64], a: &[f64], x: &[f64], rows: usize, cols: usize) {
 /// the sign of a zero), so that a mostly-zero B (an element's block-sparse tangent) costs only
 /// its nonzeros.
 pub fn gemm(c: &mut [f64], a: &[f64], rows: usize, inner: usize, b: &[f64]) {
+    sized!(rows, |r| gemm_sized(c, a, r, inner, b))
+}
+
+#[inline(always)]
+fn gemm_sized(c: &mut [f64], a: &[f64], rows: usize, inner: usize, b: &[f64]) {
     if rows == 0 {
         return;
     }

@@ -62,6 +62,8 @@ pub struct Factorization {
     m: usize,
     /// A column buffer for refactorisation.
     col: Vec<f64>,
+    /// Counts the factorisations made in this one (by [`Self::refactor`]).
+    generation: u64,
 }
 
 /// Rows of the panels of `S^-1 B`: n rounded up to a multiple of 4.
@@ -135,6 +137,7 @@ impl Factorization {
             pb: vec![0.0; panel_rows(n) * m],
             m,
             col: vec![0.0; n],
+            generation: 0,
         };
         f.solve_b(sys.b)?;
         Ok(f)
@@ -180,6 +183,7 @@ impl Factorization {
         });
         // Mark the speeds unusable until all of it is done.
         self.h = f64::NAN;
+        self.generation = self.generation.wrapping_add(1);
         factored.map_err(|e| pivot_error(h, &self.perm, e))?;
         self.kd.refill_d(d);
         self.solve_b(sys.b)
@@ -187,6 +191,11 @@ impl Factorization {
         self.h = h;
         self.omega = omega;
         Ok(())
+    }
+
+    /// Changes with every refactorisation.
+    pub(super) fn generation(&self) -> u64 {
+        self.generation
     }
 
     /// The step size factorised for.
@@ -379,18 +388,24 @@ impl LinearPart<'_> {
         self.f.m
     }
 
+    /// Row i of `S^-1 B`: entry c at `4 c` (the panel of i's row).
+    fn pb_row(&self, i: usize) -> &[f64] {
+        let r = self.f.pos[i];
+        &self.f.pb[r / 4 * self.f.m * 4 + r % 4..]
+    }
+
     /// Entry (i, c) of `S^-1 B`.
     pub fn pb(&self, i: usize, c: usize) -> f64 {
-        let r = self.f.pos[i];
-        self.f.pb[(r / 4 * self.f.m + c) * 4 + r % 4]
+        self.pb_row(i)[4 * c]
     }
 
     /// `u_lin[i] = ut[i] - z[i] + sum_c (S^-1 B)_ic q_c`.
     pub fn u_lin(&self, i: usize) -> f64 {
         let r = self.f.pos[i];
         let mut u = self.ws.ut[r] - self.ws.z[self.f.lu.padding() + r];
+        let row = self.pb_row(i);
         for &(c, q) in &self.ws.terms {
-            u += self.pb(i, c) * q;
+            u += row[4 * c] * q;
         }
         u
     }

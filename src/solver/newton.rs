@@ -152,6 +152,9 @@ pub(super) struct Linear<'a> {
     pub p0: &'a [f64],
     /// Whether an element acted at the start of the step.
     pub acted: bool,
+    /// Which factorisation `part` is of: a key that changes whenever its `S^-1 B` may have
+    /// (the gathered `P_e` are kept while it stays the same).
+    pub factor_key: (usize, u64),
 }
 
 /// The condensed Newton iteration and its buffers.
@@ -179,6 +182,8 @@ pub(super) struct Condensed {
     /// The Jacobian (m x m), and the LU row swaps (m).
     jac: Vec<f64>,
     swaps: Vec<usize>,
+    /// The factorisation `p` was gathered from, if it is current.
+    p_key: Option<(usize, u64)>,
 }
 
 impl Condensed {
@@ -204,6 +209,7 @@ impl Condensed {
         if self.union.same(elements.clone()) {
             return Ok(());
         }
+        self.p_key = None;
         self.union.build(elements, n, cols)?;
         let m = self.union.dofs.len();
         let local = self.union.local.len();
@@ -349,6 +355,10 @@ impl Condensed {
 
     /// `P_e = (1 + alpha) (S^-1 B_e)[c, :]` side by side.
     fn gather_p(&mut self, lin: &Linear<'_>) {
+        if self.p_key == Some(lin.factor_key) {
+            return;
+        }
+        self.p_key = Some(lin.factor_key);
         let m = self.union.dofs.len();
         for e in 0..self.union.elements() {
             for (j, k) in self.union.coords(e).enumerate() {

@@ -249,6 +249,7 @@ impl Integrator {
                 c1,
                 p0: x.p.col_as_slice(0),
                 acted: step.acted,
+                factor_key: (idx, f.generation()),
             };
             self.newton.solve(&lin, &step.end, elements)?;
             for (element, el) in elements.iter().enumerate() {
