@@ -602,6 +602,114 @@ mod tests {
         assert_eq!(bw, 1);
     }
 
+    /// xorshift64*: reproducible numbers in [-1, 1).
+    fn rng(state: &mut u64) -> f64 {
+        *state ^= *state >> 12;
+        *state ^= *state << 25;
+        *state ^= *state >> 27;
+        let x = state.wrapping_mul(0x2545_f491_4f6c_dd1d);
+        (x >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+    }
+
+    fn bits(x: &[f64]) -> Vec<u64> {
+        x.iter().map(|v| v.to_bits()).collect()
+    }
+
+    /// The padded two-column sweeps give the bits of the plain substitutions, for even and
+    /// odd orders, no band, narrow and padded bands and a full (dense) one.
+    #[test]
+    fn padded_solve_matches_the_plain_one_bit_for_bit() {
+        let mut state = 0x9e37_79b9_7f4a_7c15;
+        for (n, b) in [
+            (1, 0),
+            (2, 1),
+            (7, 0),
+            (9, 2),
+            (30, 3),
+            (31, 4),
+            (40, 18),
+            (41, 7),
+        ]
+        .into_iter()
+        .chain([(12, 11), (33, 32), (50, 49)])
+        {
+            let vals: Vec<f64> = (0..n * n).map(|_| rng(&mut state)).collect();
+            let a = |i: usize, j: usize| {
+                if i.abs_diff(j) > b {
+                    0.0
+                } else if i == j {
+                    4.0 + n as f64 + vals[i * n + j]
+                } else {
+                    vals[i * n + j]
+                }
+            };
+            let lu = BandLu::factor(n, b, a).unwrap();
+            let r: Vec<f64> = (0..n).map(|_| rng(&mut state)).collect();
+            let mut plain = r.clone();
+            lu.solve_in_place(&mut plain);
+            let p = lu.padding();
+            let mut padded = vec![0.0; n + 2 * p];
+            padded[p..p + n].copy_from_slice(&r);
+            lu.solve_padded(&mut padded);
+            assert_eq!(bits(&padded[p..p + n]), bits(&plain), "n {n}, b {b}");
+            // And it solves: A x = r.
+            for i in 0..n {
+                let ax: f64 = (0..n).map(|j| a(i, j) * plain[j]).sum();
+                assert!((ax - r[i]).abs() < 1e-12, "n {n}, b {b}, row {i}");
+            }
+        }
+    }
+
+    /// `[K | D][x; y]` four rows at a time, in a new order, gives the bits of `K x + D y` with
+    /// the plain products, for rows of every length from empty to past two blocks.
+    #[test]
+    fn stiff_damp_matches_the_plain_products_bit_for_bit() {
+        let mut state = 0x2545_f491_4f6c_dd1d;
+        for n in [1, 3, 4, 13, 27] {
+            let keep = |salt: u64| {
+                let mut st = salt;
+                let pattern: Vec<bool> = (0..n * n).map(|_| rng(&mut st) > 0.3).collect();
+                move |i: usize, j: usize| pattern[i * n + j]
+            };
+            let values: Vec<f64> = (0..2 * n * n).map(|_| rng(&mut state)).collect();
+            let k = Csr::from_fn(n, n, keep(7 + n as u64), |i, j| values[i * n + j]);
+            let d = Csr::from_fn(n, n, keep(11 + n as u64), |i, j| values[n * n + i * n + j]);
+            // A scrambled order.
+            let perm: Vec<usize> = (0..n).map(|i| (i * 7 + 3) % n).collect();
+            let mut pos = vec![0; n];
+            for (new, &old) in perm.iter().enumerate() {
+                pos[old] = new;
+            }
+            let x: Vec<f64> = (0..n).map(|_| rng(&mut state)).collect();
+            let y: Vec<f64> = (0..n).map(|_| rng(&mut state)).collect();
+            let mut want = vec![0.0; n];
+            k.mul_add(&x, 1.0, &mut want);
+            d.mul_add(&y, 1.0, &mut want);
+            let kd = StiffDamp::new(&k, &d, &perm, &pos).unwrap();
+            let mut xy = vec![0.0; kd.input_len()];
+            for (new, &old) in perm.iter().enumerate() {
+                xy[new] = x[old];
+                xy[n + new] = y[old];
+            }
+            let mut got = vec![0.0; n];
+            kd.apply(&xy, &mut got);
+            let back: Vec<f64> = (0..n).map(|i| got[pos[i]]).collect();
+            assert_eq!(bits(&back), bits(&want), "n {n}");
+            // Refilled D: the same as a product with the new D.
+            let mut kd2 = kd.clone();
+            kd2.refill_d(|i, j| 2.0 * values[n * n + i * n + j]);
+            let d2 = Csr::from_fn(n, n, keep(11 + n as u64), |i, j| {
+                2.0 * values[n * n + i * n + j]
+            });
+            let mut want2 = vec![0.0; n];
+            k.mul_add(&x, 1.0, &mut want2);
+            d2.mul_add(&y, 1.0, &mut want2);
+            kd2.apply(&xy, &mut got);
+            let back: Vec<f64> = (0..n).map(|i| got[pos[i]]).collect();
+            assert_eq!(bits(&back), bits(&want2), "n {n}, refilled");
+        }
+    }
+
     #[test]
     fn csr_product() {
         let a = Csr::from_fn(3, 4, |i, j| (i + j) % 2 == 0, |i, j| (i * 4 + j) as f64);

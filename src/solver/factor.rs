@@ -309,8 +309,8 @@ impl Factorization {
         let m = self.m;
         let mut ok = true;
         let blocks = ws.u1.chunks_exact_mut(4).zip(ws.ut.chunks_exact(4));
-        let panels = self.pb.chunks_exact(4 * m);
-        for (((u1, ut), z), panel) in blocks.zip(ws.z[p..].chunks_exact(4)).zip(panels) {
+        for (b, ((u1, ut), z)) in blocks.zip(ws.z[p..].chunks_exact(4)).enumerate() {
+            let panel = &self.pb[4 * m * b..4 * m * (b + 1)];
             let mut acc = [0.0; 4];
             for l in 0..4 {
                 acc[l] = ut[l] - z[l];
