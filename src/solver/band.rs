@@ -653,9 +653,9 @@ mod tests {
             lu.solve_padded(&mut padded);
             assert_eq!(bits(&padded[p..p + n]), bits(&plain), "n {n}, b {b}");
             // And it solves: A x = r.
-            for i in 0..n {
+            for (i, ri) in r.iter().enumerate() {
                 let ax: f64 = (0..n).map(|j| a(i, j) * plain[j]).sum();
-                assert!((ax - r[i]).abs() < 1e-12, "n {n}, b {b}, row {i}");
+                assert!((ax - ri).abs() < 1e-12, "n {n}, b {b}, row {i}");
             }
         }
     }
