@@ -213,21 +213,20 @@ impl NonlinearElement for UnbalanceElement {
                 three(x.qdd, k),
                 spool(ctx, d.spool),
             );
-            for i in 0..3 {
-                if let Some(f) = out.force.get_mut(3 * k + i) {
-                    *f = r.force[i];
-                }
-                for j in 0..3 {
-                    // Disc k's block sits on the diagonal of the n x n column-major tangent.
-                    let at = (3 * k + j) * n + 3 * k + i;
-                    for (dst, src) in [
-                        (&mut *out.stiffness, &r.stiffness),
-                        (&mut *out.damping, &r.damping),
-                        (&mut *out.mass, &r.mass),
-                    ] {
-                        if let Some(e) = dst.get_mut(at) {
-                            *e = src[3 * j + i];
-                        }
+            if let Some(f) = out.force.get_mut(3 * k..3 * k + 3) {
+                f.copy_from_slice(&r.force);
+            }
+            for j in 0..3 {
+                // Disc k's block sits on the diagonal of the n x n column-major tangent:
+                // column 3 k + j, rows 3 k ..= 3 k + 2.
+                let at = (3 * k + j) * n + 3 * k;
+                for (dst, src) in [
+                    (&mut *out.stiffness, &r.stiffness),
+                    (&mut *out.damping, &r.damping),
+                    (&mut *out.mass, &r.mass),
+                ] {
+                    if let Some(e) = dst.get_mut(at..at + 3) {
+                        e.copy_from_slice(&src[3 * j..3 * j + 3]);
                     }
                 }
             }

@@ -10,9 +10,9 @@
 //! times the relative speed difference).
 //!
 //! Everything of the step lives in that order: the predictor's vectors, the rows of
-//! `[K | D]` (one pass over `[x; y]`), the padded banded solve, and `S^-1 B` stored in panels
-//! of four rows, so that `u1 = ut - z + sum_c (S^-1 B)_c t_c` over the nonzero load terms
-//! `t_c` (q, then the elements' forces) is one pass that also checks the result; the state is
+//! `[K | D]` (one pass over `[x; y]`), the padded banded solve, and `S^-1 B`, so that
+//! `u1 = ut - z + sum_c (S^-1 B)_c t_c` over the nonzero load terms `t_c` (q, then the
+//! elements' forces) is a few vector passes that also check the result; the state is
 //! gathered from the caller's order at the start and scattered back when a step is accepted.
 //! Each entry sees the same operations in the same order as the plain kernels, so the
 //! results do not depend on this layout.
@@ -55,8 +55,8 @@ pub struct Factorization {
     /// G_LP and G_HP in the factorised order.
     g_lp: Csr,
     g_hp: Csr,
-    /// `S^-1 B` in the factorised order, in panels of four rows: entry (r, c) at
-    /// `(r / 4 * m + c) * 4 + r % 4`, the rows past n zero.
+    /// `S^-1 B` in the factorised order, by columns of n rounded up to 4 rows (the rows past
+    /// n zero): entry (r, c) at `c np + r`.
     pb: Vec<f64>,
     /// Load columns m.
     m: usize,
@@ -66,8 +66,8 @@ pub struct Factorization {
     generation: u64,
 }
 
-/// Rows of the panels of `S^-1 B`: n rounded up to a multiple of 4.
-fn panel_rows(n: usize) -> usize {
+/// The rows of the vectors of the corrector: n rounded up to a multiple of 4.
+fn padded_rows(n: usize) -> usize {
     n.div_ceil(4) * 4
 }
 
@@ -134,7 +134,7 @@ impl Factorization {
             g_hp: csr(sys.g_hp).permuted(&perm, &pos),
             perm,
             pos,
-            pb: vec![0.0; panel_rows(n) * m],
+            pb: vec![0.0; padded_rows(n) * m],
             m,
             col: vec![0.0; n],
             generation: 0,
@@ -151,7 +151,7 @@ impl Factorization {
             }
             self.lu.solve_in_place(&mut self.col);
             for (r, &v) in self.col.iter().enumerate() {
-                self.pb[(r / 4 * self.m + c) * 4 + r % 4] = v;
+                self.pb[c * padded_rows(self.col.len()) + r] = v;
             }
         }
         if self.pb.iter().any(|v| v.is_nan()) {
@@ -282,15 +282,27 @@ impl Factorization {
 
     /// `u1 = ut - z + sum_c (S^-1 B)_c t_c` over `ws`'s load terms, into `ws`; `Err` with the
     /// largest magnitude (NaN ignored) if it is not finite or exceeds `limit`.
-    pub(super) fn correct(&self, ws: &mut Predictor, limit: f64) -> Result<(), f64> {
+    pub(super) fn correct(
+        &self,
+        ws: &mut Predictor,
+        limit: f64,
+        c0: f64,
+        gamma_h: f64,
+    ) -> Result<(), f64> {
         let n = self.perm.len();
         // Finite and within the limit: `|u| <= limit` with a finite limit (false for NaN).
         let limit = limit.min(f64::MAX);
-        let ok = self.lu.arch().dispatch(Correct { f: self, ws, limit });
+        let ok = self.lu.arch().dispatch(Correct {
+            f: self,
+            ws,
+            limit,
+            c0,
+            gamma_h,
+        });
         if !ok {
             let mut max_u: f64 = 0.0;
             let mut finite = true;
-            for &u in &ws.u1[..n] {
+            for &[u, ..] in &ws.end[..n] {
                 finite &= u.is_finite();
                 max_u = max_u.max(u.abs());
             }
@@ -301,55 +313,42 @@ impl Factorization {
         Ok(())
     }
 
-    /// The pass of [`Self::correct`]: `u1` by panels of four rows; whether every row is
-    /// finite and within `limit` (the rows past n are zero).
+    /// The pass of [`Self::correct`]: `u1 = ut - z`, plus each load term's column of
+    /// `S^-1 B` in turn, then `a1 = c0 (u1 - ut)` and `v1 = vt + gamma h a1`; whether every
+    /// row is finite and within `limit` (the rows past n are zero).
     #[inline(always)]
-    fn correct_panels(&self, ws: &mut Predictor, limit: f64) -> bool {
+    fn correct_rows(&self, ws: &mut Predictor, limit: f64, c0: f64, gamma_h: f64) -> bool {
+        let np = ws.ut.len();
         let p = self.lu.padding();
-        let m = self.m;
+        let (u1, ut, vt, z) = (
+            &mut ws.u1[..np],
+            &ws.ut[..np],
+            &ws.vt[..np],
+            &ws.z[p..p + np],
+        );
+        for ((u, t), z) in u1.iter_mut().zip(ut).zip(z) {
+            *u = t - z;
+        }
+        for &(c, t) in &ws.terms {
+            let col = &self.pb[c * np..(c + 1) * np];
+            for (u, p) in u1.iter_mut().zip(col) {
+                *u += p * t;
+            }
+        }
         let mut ok = true;
-        let blocks = ws.u1.chunks_exact_mut(4).zip(ws.ut.chunks_exact(4));
-        for (b, ((u1, ut), z)) in blocks.zip(ws.z[p..].chunks_exact(4)).enumerate() {
-            let panel = &self.pb[4 * m * b..4 * m * (b + 1)];
-            let mut acc = [0.0; 4];
-            for l in 0..4 {
-                acc[l] = ut[l] - z[l];
-            }
-            for &(c, t) in &ws.terms {
-                let col = &panel[4 * c..4 * c + 4];
-                for l in 0..4 {
-                    acc[l] += col[l] * t;
-                }
-            }
-            u1.copy_from_slice(&acc);
-            for a in acc {
-                ok &= a.abs() <= limit;
-            }
+        for (((end, &u), t), vt) in ws.end.iter_mut().zip(&*u1).zip(ut).zip(vt) {
+            let a = c0 * (u - t);
+            *end = [u, vt + gamma_h * a, a, 0.0];
+            ok &= u.abs() <= limit;
         }
         ok
     }
 
-    /// The accepted step from `ws` into the caller's order: `u = u1`, `a = c0 (u1 - ut)`,
-    /// `v = vt + gamma h a`.
-    pub(super) fn accept(
-        &self,
-        ws: &Predictor,
-        c0: f64,
-        gamma_h: f64,
-        u: &mut [f64],
-        v: &mut [f64],
-        a: &mut [f64],
-    ) {
-        for (((u, v), a), &r) in u
-            .iter_mut()
-            .zip(v.iter_mut())
-            .zip(a.iter_mut())
-            .zip(&self.pos)
-        {
-            let (u1, t) = (ws.u1[r], ws.ut[r]);
-            *u = u1;
-            *a = c0 * (u1 - t);
-            *v = ws.vt[r] + gamma_h * *a;
+    /// The accepted step from `ws` (after [`Self::correct`]) into the caller's order.
+    pub(super) fn accept(&self, ws: &Predictor, u: &mut [f64], v: &mut [f64], a: &mut [f64]) {
+        let outs = u.iter_mut().zip(v.iter_mut()).zip(a.iter_mut());
+        for (((u, v), a), &r) in outs.zip(&self.pos) {
+            [*u, *v, *a, _] = ws.end[r];
         }
     }
 }
@@ -360,6 +359,8 @@ struct Correct<'a> {
     f: &'a Factorization,
     ws: &'a mut Predictor,
     limit: f64,
+    c0: f64,
+    gamma_h: f64,
 }
 
 impl WithSimd for Correct<'_> {
@@ -367,7 +368,8 @@ impl WithSimd for Correct<'_> {
 
     #[inline(always)]
     fn with_simd<S: Simd>(self, _simd: S) -> bool {
-        self.f.correct_panels(self.ws, self.limit)
+        self.f
+            .correct_rows(self.ws, self.limit, self.c0, self.gamma_h)
     }
 }
 
@@ -388,24 +390,24 @@ impl LinearPart<'_> {
         self.f.m
     }
 
-    /// Row i of `S^-1 B`: entry c at `4 c` (the panel of i's row).
-    fn pb_row(&self, i: usize) -> &[f64] {
-        let r = self.f.pos[i];
-        &self.f.pb[r / 4 * self.f.m * 4 + r % 4..]
+    /// Row i of `S^-1 B`: entry c at `c np`.
+    fn pb_row(&self, i: usize) -> (&[f64], usize) {
+        (&self.f.pb[self.f.pos[i]..], self.ws.ut.len())
     }
 
     /// Entry (i, c) of `S^-1 B`.
     pub fn pb(&self, i: usize, c: usize) -> f64 {
-        self.pb_row(i)[4 * c]
+        let (row, np) = self.pb_row(i);
+        row[c * np]
     }
 
     /// `u_lin[i] = ut[i] - z[i] + sum_c (S^-1 B)_ic q_c`.
     pub fn u_lin(&self, i: usize) -> f64 {
         let r = self.f.pos[i];
         let mut u = self.ws.ut[r] - self.ws.z[self.f.lu.padding() + r];
-        let row = self.pb_row(i);
+        let (row, np) = self.pb_row(i);
         for &(c, q) in &self.ws.terms {
-            u += row[4 * c] * q;
+            u += row[c * np] * q;
         }
         u
     }
@@ -432,10 +434,12 @@ fn pivot_error(h: f64, perm: &[usize], e: PivotError) -> FactorError {
 /// Preallocated vectors of the linear part of a step, in the factorised order.
 #[derive(Debug, Clone)]
 pub(super) struct Predictor {
-    /// `ut`, `vt` and `u1` (n rounded up to 4, the rows past n zero).
+    /// `ut`, `vt` (n rounded up to 4, the rows past n zero).
     ut: Vec<f64>,
     vt: Vec<f64>,
+    /// `u1`, and the step's end `[u1, v1, a1, 0]` per row (n rounded up to 4 each).
     u1: Vec<f64>,
+    end: Vec<[f64; 4]>,
     /// `[x; y]` (2n).
     xy: Vec<f64>,
     /// The banded solve's vector, padded on both sides ([`BandLu::padding`]).
@@ -454,12 +458,13 @@ impl Predictor {
     /// room for `terms` load terms (the load columns and every element's coordinates).
     pub fn new(f: &Factorization, terms: usize) -> Self {
         let n = f.perm.len();
-        let np = panel_rows(n);
+        let np = padded_rows(n);
         let z = |len: usize| vec![0.0; len];
         Self {
             ut: z(np),
             vt: z(np),
             u1: z(np),
+            end: vec![[0.0; 4]; np],
             xy: z(f.kd.input_len()),
             z: z(np + 2 * f.lu.padding()),
             corr: z(n),

@@ -453,10 +453,10 @@ impl Condensed {
     /// `I + sum_e P_e (K_e + c1 C_e + c0 M_e) G_e` from the last evaluation.
     fn jacobian(&mut self, lin: &Linear<'_>) {
         let m = self.union.dofs.len();
-        for j in 0..m {
-            for i in 0..m {
-                self.jac[j * m + i] = if i == j { 1.0 } else { 0.0 };
-            }
+        let jac = &mut self.jac[..m * m];
+        jac.fill(0.0);
+        for d in jac.iter_mut().step_by(m + 1) {
+            *d = 1.0;
         }
         for e in 0..self.union.elements() {
             let c = self.union.coords(e);

@@ -274,12 +274,10 @@ impl Integrator {
         }
 
         // Accept only a finite, bounded step: a refused one leaves the state untouched.
-        f.correct(&mut self.ws, self.settings.max_displacement)
+        f.correct(&mut self.ws, self.settings.max_displacement, c0, gamma * h)
             .map_err(|max_displacement| StepError::Diverged { max_displacement })?;
         f.accept(
             &self.ws,
-            c0,
-            gamma * h,
             x.u.col_as_slice_mut(0),
             x.v.col_as_slice_mut(0),
             x.a.col_as_slice_mut(0),
