@@ -454,34 +454,51 @@ impl BandLu {
         let s = w + 1;
         let (p, lower, upper) = (s, &self.lower[..n * s], &self.upper[..n * s]);
         let x = &mut xp[..n + 2 * p];
+        if w == 0 {
+            // Diagonal.
+            for (x, d) in x[p..p + n].iter_mut().zip(&self.inv_diag) {
+                *x *= d;
+            }
+            return;
+        }
         // Forward with L, columns k and k + 1: row k + 1 from column k, then rows
-        // k + 2 ..= k + 1 + w from both, column k first.
+        // k + 2 ..= k + 1 + w from both, column k first. Rows k + 2 and k + 3 are also
+        // updated in scalars (the same operations as in the vectors), which hand the next
+        // pair its x_k and its row k + 1 so far without a round trip through memory: that is
+        // the sweep's chain of dependent operations.
         let mut k = 0;
+        let (mut x0, mut x1_so_far) = (x[p], x[p + 1]);
         while k + 1 < n {
             let (lk, lk1) = lower[k * s..(k + 2) * s].split_at(s);
-            let x0 = x[p + k];
-            let x1 = x[p + k + 1] - lk[0] * x0;
+            let x1 = x1_so_far - lk[0] * x0;
             x[p + k + 1] = x1;
+            let next_x0 = (x[p + k + 2] - lk[1] * x0) - lk1[0] * x1;
+            let next_x1 = (x[p + k + 3] - lk[2] * x0) - lk1[1] * x1;
             let rows = &mut x[p + k + 2..p + k + 2 + w];
             two_columns(simd, rows, &lk[1..1 + w], &lk1[..w], x0, x1);
+            (x0, x1_so_far) = (next_x0, next_x1);
             k += 2;
         }
         // Column n - 1 of L (n odd) has no rows. Backward with U, columns hi and lo = hi - 1:
-        // row lo from column hi, then rows lo - w ..= lo - 1 from both, column hi first.
+        // row lo from column hi, then rows lo - w ..= lo - 1 from both, column hi first; rows
+        // lo - 1 and lo - 2 also in scalars, for the next pair.
         let mut k = n;
+        let (mut xh_so_far, mut xl_so_far) = (x[p + n - 1], x[p + n - 2]);
         while k >= 2 {
             let (hi, lo) = (k - 1, k - 2);
             let (ul, uh) = upper[lo * s..(hi + 1) * s].split_at(s);
-            let xh = x[p + hi] * self.inv_diag[hi];
+            let xh = xh_so_far * self.inv_diag[hi];
             x[p + hi] = xh;
-            let xl = (x[p + lo] - uh[w] * xh) * self.inv_diag[lo];
+            let xl = (xl_so_far - uh[w] * xh) * self.inv_diag[lo];
             x[p + lo] = xl;
+            xh_so_far = (x[p + lo - 1] - uh[w - 1] * xh) - ul[w] * xl;
+            xl_so_far = (x[p + lo - 2] - uh[w - 2] * xh) - ul[w - 1] * xl;
             let rows = &mut x[p + lo - w..p + lo];
             two_columns(simd, rows, &uh[..w], &ul[1..1 + w], xh, xl);
             k -= 2;
         }
         if k == 1 {
-            x[p] *= self.inv_diag[0];
+            x[p] = xh_so_far * self.inv_diag[0];
         }
     }
 }
