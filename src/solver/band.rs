@@ -320,6 +320,11 @@ pub struct BandLu {
     /// Column k of U: entry t is row `k - (w + 1) + t`, t = 0 ..= w (ascending rows).
     upper: Vec<f64>,
     inv_diag: Vec<f64>,
+    /// Per pair of columns of the sweeps, the rows past its first ones that it updates
+    /// (a multiple of 4, at most w, covering every nonzero entry): pair j of the forward
+    /// sweep is columns 2 j and 2 j + 1, of the backward sweep n - 1 - 2 j and n - 2 - 2 j.
+    forward: Vec<usize>,
+    backward: Vec<usize>,
 }
 
 impl BandLu {
@@ -339,6 +344,8 @@ impl BandLu {
             lower: vec![0.0; n * (w + 1)],
             upper: vec![0.0; n * (w + 1)],
             inv_diag: vec![0.0; n],
+            forward: vec![0; n / 2],
+            backward: vec![0; n / 2],
         };
         lu.refactor(a)?;
         Ok(lu)
@@ -412,6 +419,20 @@ impl BandLu {
             }
             self.inv_diag[k] = 1.0 / data[k * w + b];
         }
+        // How far each column's nonzeros reach from the diagonal, and so each pair's rows.
+        let reach_l = |k: usize| {
+            let col = &self.lower[k * s..(k + 1) * s];
+            col.iter().rposition(|v| *v != 0.0).map_or(0, |i| i + 1)
+        };
+        let reach_u = |k: usize| {
+            let col = &self.upper[k * s..(k + 1) * s];
+            col.iter().position(|v| *v != 0.0).map_or(0, |t| s - t)
+        };
+        let rows = |a: usize, b: usize| (a.saturating_sub(1).max(b)).div_ceil(4) * 4;
+        for j in 0..n / 2 {
+            self.forward[j] = rows(reach_l(2 * j), reach_l(2 * j + 1)).min(self.w);
+            self.backward[j] = rows(reach_u(n - 1 - 2 * j), reach_u(n - 2 - 2 * j)).min(self.w);
+        }
         Ok(())
     }
 
@@ -462,29 +483,33 @@ impl BandLu {
             return;
         }
         // Forward with L, columns k and k + 1: row k + 1 from column k, then rows
-        // k + 2 ..= k + 1 + w from both, column k first. Rows k + 2 and k + 3 are also
+        // k + 2 ..= k + 1 + len from both, column k first. Rows k + 2 and k + 3 are also
         // updated in scalars (the same operations as in the vectors), which hand the next
         // pair its x_k and its row k + 1 so far without a round trip through memory: that is
         // the sweep's chain of dependent operations.
         let mut k = 0;
         let (mut x0, mut x1_so_far) = (x[p], x[p + 1]);
-        while k + 1 < n {
+        for &len in &self.forward[..n / 2] {
             let (lk, lk1) = lower[k * s..(k + 2) * s].split_at(s);
             let x1 = x1_so_far - lk[0] * x0;
+            x[p + k] = x0;
             x[p + k + 1] = x1;
             let next_x0 = (x[p + k + 2] - lk[1] * x0) - lk1[0] * x1;
             let next_x1 = (x[p + k + 3] - lk[2] * x0) - lk1[1] * x1;
-            let rows = &mut x[p + k + 2..p + k + 2 + w];
-            two_columns(simd, rows, &lk[1..1 + w], &lk1[..w], x0, x1);
+            let rows = &mut x[p + k + 2..p + k + 2 + len];
+            two_columns(simd, rows, &lk[1..1 + len], &lk1[..len], x0, x1);
             (x0, x1_so_far) = (next_x0, next_x1);
             k += 2;
         }
+        if k < n {
+            x[p + k] = x0;
+        }
         // Column n - 1 of L (n odd) has no rows. Backward with U, columns hi and lo = hi - 1:
-        // row lo from column hi, then rows lo - w ..= lo - 1 from both, column hi first; rows
-        // lo - 1 and lo - 2 also in scalars, for the next pair.
+        // row lo from column hi, then rows lo - len ..= lo - 1 from both, column hi first;
+        // rows lo - 1 and lo - 2 also in scalars, for the next pair.
         let mut k = n;
         let (mut xh_so_far, mut xl_so_far) = (x[p + n - 1], x[p + n - 2]);
-        while k >= 2 {
+        for &len in &self.backward[..n / 2] {
             let (hi, lo) = (k - 1, k - 2);
             let (ul, uh) = upper[lo * s..(hi + 1) * s].split_at(s);
             let xh = xh_so_far * self.inv_diag[hi];
@@ -493,8 +518,8 @@ impl BandLu {
             x[p + lo] = xl;
             xh_so_far = (x[p + lo - 1] - uh[w - 1] * xh) - ul[w] * xl;
             xl_so_far = (x[p + lo - 2] - uh[w - 2] * xh) - ul[w - 1] * xl;
-            let rows = &mut x[p + lo - w..p + lo];
-            two_columns(simd, rows, &uh[..w], &ul[1..1 + w], xh, xl);
+            let rows = &mut x[p + lo - len..p + lo];
+            two_columns(simd, rows, &uh[w - len..w], &ul[w + 1 - len..w + 1], xh, xl);
             k -= 2;
         }
         if k == 1 {
@@ -651,8 +676,10 @@ mod tests {
         .chain([(12, 11), (33, 32), (50, 49)])
         {
             let vals: Vec<f64> = (0..n * n).map(|_| rng(&mut state)).collect();
+            // A varying envelope inside the band: rows and columns that stop short of it.
+            let reach: Vec<usize> = (0..n).map(|i| (i * 5 + n) % (b + 1)).collect();
             let a = |i: usize, j: usize| {
-                if i.abs_diff(j) > b {
+                if i.abs_diff(j) > b || i.abs_diff(j) > reach[i.min(j)].max(1) {
                     0.0
                 } else if i == j {
                     4.0 + n as f64 + vals[i * n + j]
