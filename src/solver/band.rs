@@ -302,7 +302,7 @@ pub struct PivotError {
 }
 
 /// LU factors of a banded matrix with half-bandwidth `b`, stored by columns of the unit lower
-/// and the upper factor, each column padded to `w + 1` entries (`w` is b rounded up to a
+/// and the upper factor, each column padded to `s = w + 4` entries (`w` is b rounded up to a
 /// multiple of 4; the entries beyond the band are zero), so that the substitutions run over
 /// whole vectors of rows.
 #[derive(Debug, Clone)]
@@ -315,9 +315,9 @@ pub struct BandLu {
     /// Row-major band workspace (row i holds columns i - b ..= i + b).
     work: Vec<f64>,
     diag: Vec<f64>,
-    /// Column k of L: entry `o - 1` is row `k + o`, o = 1 ..= w + 1.
+    /// Column k of L: entry `o - 1` is row `k + o`, o = 1 ..= s.
     lower: Vec<f64>,
-    /// Column k of U: entry t is row `k - (w + 1) + t`, t = 0 ..= w (ascending rows).
+    /// Column k of U: entry t is row `k - s + t`, t = 0 .. s (ascending rows).
     upper: Vec<f64>,
     inv_diag: Vec<f64>,
     /// Per pair of columns of the sweeps, the rows past its first ones that it updates
@@ -341,10 +341,10 @@ impl BandLu {
             w,
             work: vec![0.0; n * (2 * b + 1)],
             diag: vec![0.0; n],
-            lower: vec![0.0; n * (w + 1)],
-            upper: vec![0.0; n * (w + 1)],
+            lower: vec![0.0; n * (w + 4)],
+            upper: vec![0.0; n * (w + 4)],
             inv_diag: vec![0.0; n],
-            forward: vec![0; n / 2],
+            forward: vec![0; n / 4],
             backward: vec![0; n / 2],
         };
         lu.refactor(a)?;
@@ -368,7 +368,7 @@ impl BandLu {
 
     /// The padding on either side of the vector [`Self::solve_padded`] takes.
     pub fn padding(&self) -> usize {
-        self.w + 1
+        self.w + 4
     }
 
     /// Factor a new matrix of the same size and band in place, without allocating. On an
@@ -407,7 +407,7 @@ impl BandLu {
                 }
             }
         }
-        let s = self.w + 1;
+        let s = self.w + 4;
         self.lower.fill(0.0);
         self.upper.fill(0.0);
         for k in 0..n {
@@ -430,15 +430,19 @@ impl BandLu {
         };
         let rows = |a: usize, b: usize| (a.saturating_sub(1).max(b)).div_ceil(4) * 4;
         for j in 0..n / 2 {
-            self.forward[j] = rows(reach_l(2 * j), reach_l(2 * j + 1)).min(self.w);
             self.backward[j] = rows(reach_u(n - 1 - 2 * j), reach_u(n - 2 - 2 * j)).min(self.w);
+        }
+        for j in 0..n / 4 {
+            // Column 4 j + i reaches row 4 j + i + reach: rows past 4 j + 3.
+            let past = (0..4).map(|i| (i + reach_l(4 * j + i)).saturating_sub(3));
+            self.forward[j] = (past.max().unwrap_or(0).div_ceil(4) * 4).min(self.w);
         }
         Ok(())
     }
 
     /// Solve `A x = r` in place (x has n entries).
     pub fn solve_in_place(&self, x: &mut [f64]) {
-        let (n, b, s) = (self.n, self.b, self.w + 1);
+        let (n, b, s) = (self.n, self.b, self.w + 4);
         for k in 0..n {
             let xk = x[k];
             let top = (k + b + 1).min(n);
@@ -472,7 +476,7 @@ impl BandLu {
     #[inline(always)]
     fn sweeps<S: Simd>(&self, simd: S, xp: &mut [f64], w: usize) {
         let n = self.n;
-        let s = w + 1;
+        let s = w + 4;
         let (p, lower, upper) = (s, &self.lower[..n * s], &self.upper[..n * s]);
         let x = &mut xp[..n + 2 * p];
         if w == 0 {
@@ -482,31 +486,43 @@ impl BandLu {
             }
             return;
         }
-        // Forward with L, columns k and k + 1: row k + 1 from column k, then rows
-        // k + 2 ..= k + 1 + len from both, column k first. Rows k + 2 and k + 3 are also
-        // updated in scalars (the same operations as in the vectors), which hand the next
-        // pair its x_k and its row k + 1 so far without a round trip through memory: that is
-        // the sweep's chain of dependent operations.
+        // Forward with L, four columns k ..= k + 3 at a time: their rows k + 1 ..= k + 3 in
+        // scalars, then rows k + 4 ..= k + 3 + len from all four, column k first. Blocks of
+        // four rows keep every vector load on the rows one store of the block before wrote.
         let mut k = 0;
-        let (mut x0, mut x1_so_far) = (x[p], x[p + 1]);
-        for &len in &self.forward[..n / 2] {
-            let (lk, lk1) = lower[k * s..(k + 2) * s].split_at(s);
-            let x1 = x1_so_far - lk[0] * x0;
-            x[p + k] = x0;
+        for &len in &self.forward[..n / 4] {
+            let col = |i: usize| &lower[(k + i) * s..(k + i + 1) * s];
+            let (l0, l1, l2, l3) = (col(0), col(1), col(2), col(3));
+            let x0 = x[p + k];
+            let x1 = x[p + k + 1] - l0[0] * x0;
+            let x2 = (x[p + k + 2] - l0[1] * x0) - l1[0] * x1;
+            let x3 = ((x[p + k + 3] - l0[2] * x0) - l1[1] * x1) - l2[0] * x2;
             x[p + k + 1] = x1;
-            let next_x0 = (x[p + k + 2] - lk[1] * x0) - lk1[0] * x1;
-            let next_x1 = (x[p + k + 3] - lk[2] * x0) - lk1[1] * x1;
-            let rows = &mut x[p + k + 2..p + k + 2 + len];
-            two_columns(simd, rows, &lk[1..1 + len], &lk1[..len], x0, x1);
-            (x0, x1_so_far) = (next_x0, next_x1);
-            k += 2;
+            x[p + k + 2] = x2;
+            x[p + k + 3] = x3;
+            let rows = &mut x[p + k + 4..p + k + 4 + len];
+            let a = [
+                &l0[3..3 + len],
+                &l1[2..2 + len],
+                &l2[1..1 + len],
+                &l3[..len],
+            ];
+            four_columns(simd, rows, a, [x0, x1, x2, x3]);
+            k += 4;
         }
-        if k < n {
-            x[p + k] = x0;
+        // The last columns one by one.
+        for c in k..n {
+            let xc = x[p + c];
+            let top = (c + self.b + 1).min(n);
+            for (xi, l) in x[p + c + 1..p + top].iter_mut().zip(&lower[c * s..]) {
+                *xi -= l * xc;
+            }
         }
-        // Column n - 1 of L (n odd) has no rows. Backward with U, columns hi and lo = hi - 1:
-        // row lo from column hi, then rows lo - len ..= lo - 1 from both, column hi first;
-        // rows lo - 1 and lo - 2 also in scalars, for the next pair.
+        // Backward with U, columns hi and lo = hi - 1: row lo from column hi, then rows
+        // lo - len ..= lo - 1 from both, column hi first; rows lo - 1 and lo - 2 also in
+        // scalars (the same operations as in the vectors), which hand the next pair its rows
+        // so far without a round trip through memory: that is the sweep's chain of dependent
+        // operations.
         let mut k = n;
         let (mut xh_so_far, mut xl_so_far) = (x[p + n - 1], x[p + n - 2]);
         for &len in &self.backward[..n / 2] {
@@ -514,12 +530,12 @@ impl BandLu {
             let (ul, uh) = upper[lo * s..(hi + 1) * s].split_at(s);
             let xh = xh_so_far * self.inv_diag[hi];
             x[p + hi] = xh;
-            let xl = (xl_so_far - uh[w] * xh) * self.inv_diag[lo];
+            let xl = (xl_so_far - uh[s - 1] * xh) * self.inv_diag[lo];
             x[p + lo] = xl;
-            xh_so_far = (x[p + lo - 1] - uh[w - 1] * xh) - ul[w] * xl;
-            xl_so_far = (x[p + lo - 2] - uh[w - 2] * xh) - ul[w - 1] * xl;
+            xh_so_far = (x[p + lo - 1] - uh[s - 2] * xh) - ul[s - 1] * xl;
+            xl_so_far = (x[p + lo - 2] - uh[s - 3] * xh) - ul[s - 2] * xl;
             let rows = &mut x[p + lo - len..p + lo];
-            two_columns(simd, rows, &uh[w - len..w], &ul[w + 1 - len..w + 1], xh, xl);
+            two_columns(simd, rows, &uh[s - 1 - len..s - 1], &ul[s - len..s], xh, xl);
             k -= 2;
         }
         if k == 1 {
@@ -550,6 +566,27 @@ impl WithSimd for Sweeps<'_> {
             };
         }
         widths!(4 8 12 16 20 24 28 32)
+    }
+}
+
+/// `r = (((r - a0 x0) - a1 x1) - a2 x2) - a3 x3`, entry by entry (each a as long as r):
+/// separate products and differences, never fused, so that every vector width gives the
+/// same bits.
+#[inline(always)]
+fn four_columns<S: Simd>(simd: S, r: &mut [f64], a: [&[f64]; 4], x: [f64; 4]) {
+    let (rv, rt) = S::as_mut_simd_f64s(r);
+    let av = a.map(|a| S::as_simd_f64s(a));
+    let xv = x.map(|x| simd.splat_f64s(x));
+    let cols = av[0].0.iter().zip(av[1].0).zip(av[2].0.iter().zip(av[3].0));
+    for (r, ((a0, a1), (a2, a3))) in rv.iter_mut().zip(cols) {
+        let t = simd.sub_f64s(*r, simd.mul_f64s(*a0, xv[0]));
+        let t = simd.sub_f64s(t, simd.mul_f64s(*a1, xv[1]));
+        let t = simd.sub_f64s(t, simd.mul_f64s(*a2, xv[2]));
+        *r = simd.sub_f64s(t, simd.mul_f64s(*a3, xv[3]));
+    }
+    let tails = av[0].1.iter().zip(av[1].1).zip(av[2].1.iter().zip(av[3].1));
+    for (r, ((a0, a1), (a2, a3))) in rt.iter_mut().zip(tails) {
+        *r = (((*r - a0 * x[0]) - a1 * x[1]) - a2 * x[2]) - a3 * x[3];
     }
 }
 
