@@ -20,7 +20,8 @@
 use faer::Mat;
 use faer::traits::pulp::{Simd, WithSimd};
 
-use super::band::{BandLu, Csr, PivotError, StiffDamp, reverse_cuthill_mckee};
+use super::band::{BandLu, Csr, PivotError, reverse_cuthill_mckee};
+use super::product::StiffDamp;
 use super::system::{Hht, LinearSystem};
 
 /// The effective matrix could not be factorised for the step h.

@@ -21,15 +21,16 @@
 //! dense Newton iteration: no dense n x n work and no allocation.
 //!
 //! Files: `system` (the linear system and the HHT parameters), [`band`] (ordering, sparse and
-//! banded kernels), `factor` (the factorised effective matrix and the linear predictor),
-//! `element` (the element trait), `newton` (the condensed iteration), `dense` (its small dense
-//! kernels), `step` (one step, accepted or refused).
+//! banded kernels), `product` (the step's `K x + D y`), `factor` (the factorised effective
+//! matrix and the linear predictor), `element` (the element trait), `newton` (the condensed
+//! iteration), `dense` (its small dense kernels), `step` (one step, accepted or refused).
 
 pub mod band;
 mod dense;
 mod element;
 mod factor;
 mod newton;
+mod product;
 mod step;
 mod system;
 #[cfg(test)]
