@@ -147,9 +147,9 @@ pub struct BandLu {
     /// Column k of U: entry t is row `k - s + t`, t = 0 .. s (ascending rows).
     upper: Vec<f64>,
     inv_diag: Vec<f64>,
-    /// Per pair of columns of the sweeps, the rows past its first ones that it updates
-    /// (a multiple of 4, at most w, covering every nonzero entry): pair j of the forward
-    /// sweep is columns 2 j and 2 j + 1, of the backward sweep n - 1 - 2 j and n - 2 - 2 j.
+    /// Per block of four columns of the sweeps, the rows past its own that it updates (a
+    /// multiple of 4, at most w, covering every nonzero entry): block j of the forward sweep
+    /// is columns 4 j ..= 4 j + 3, of the backward sweep n - 1 - 4 j down to n - 4 - 4 j.
     forward: Vec<usize>,
     backward: Vec<usize>,
 }
@@ -172,7 +172,7 @@ impl BandLu {
             upper: vec![0.0; n * (w + 4)],
             inv_diag: vec![0.0; n],
             forward: vec![0; n / 4],
-            backward: vec![0; n / 2],
+            backward: vec![0; n / 4],
         };
         lu.refactor(a)?;
         Ok(lu)
@@ -246,7 +246,7 @@ impl BandLu {
             }
             self.inv_diag[k] = 1.0 / data[k * w + b];
         }
-        // How far each column's nonzeros reach from the diagonal, and so each pair's rows.
+        // How far each column's nonzeros reach from the diagonal, and so each block's rows.
         let reach_l = |k: usize| {
             let col = &self.lower[k * s..(k + 1) * s];
             col.iter().rposition(|v| *v != 0.0).map_or(0, |i| i + 1)
@@ -255,14 +255,14 @@ impl BandLu {
             let col = &self.upper[k * s..(k + 1) * s];
             col.iter().position(|v| *v != 0.0).map_or(0, |t| s - t)
         };
-        let rows = |a: usize, b: usize| (a.saturating_sub(1).max(b)).div_ceil(4) * 4;
-        for j in 0..n / 2 {
-            self.backward[j] = rows(reach_u(n - 1 - 2 * j), reach_u(n - 2 - 2 * j)).min(self.w);
-        }
         for j in 0..n / 4 {
             // Column 4 j + i reaches row 4 j + i + reach: rows past 4 j + 3.
             let past = (0..4).map(|i| (i + reach_l(4 * j + i)).saturating_sub(3));
             self.forward[j] = (past.max().unwrap_or(0).div_ceil(4) * 4).min(self.w);
+            // Column hi - i (hi = n - 1 - 4 j) reaches row hi - i - reach: rows before hi - 3.
+            let hi = n - 1 - 4 * j;
+            let before = (0..4).map(|i| (i + reach_u(hi - i)).saturating_sub(3));
+            self.backward[j] = (before.max().unwrap_or(0).div_ceil(4) * 4).min(self.w);
         }
         Ok(())
     }
@@ -291,10 +291,10 @@ impl BandLu {
 
     /// Solve `A x = r` in place for x held in `xp[p..p + n]`, `p = `[`Self::padding`], with
     /// `xp.len() >= n + 2 p` (what the padding holds on return is unspecified). The same
-    /// operations per entry, in the same order, as [`Self::solve_in_place`], two columns at a
-    /// time over the padded columns, in the widest vectors of the processor: the padding's
-    /// zero entries subtract `0 x_k`, which leaves every entry as it was (but for the sign of
-    /// a zero).
+    /// operations per entry, in the same order, as [`Self::solve_in_place`], four columns at
+    /// a time over the rows the factors reach (rounded up to whole vectors), in the widest
+    /// vectors of the processor: the zero entries so included subtract `0 x_k`, which leaves
+    /// every entry as it was (but for the sign of a zero), and those left out did the same.
     pub fn solve_padded(&self, xp: &mut [f64]) {
         self.arch.dispatch(Sweeps { lu: self, x: xp });
     }
@@ -345,28 +345,42 @@ impl BandLu {
                 *xi -= l * xc;
             }
         }
-        // Backward with U, columns hi and lo = hi - 1: row lo from column hi, then rows
-        // lo - len ..= lo - 1 from both, column hi first; rows lo - 1 and lo - 2 also in
-        // scalars (the same operations as in the vectors), which hand the next pair its rows
-        // so far without a round trip through memory: that is the sweep's chain of dependent
-        // operations.
+        // Backward with U, four columns hi down to lo = hi - 3 at a time: their rows in
+        // scalars, then rows lo - len ..= lo - 1 from all four, column hi first.
         let mut k = n;
-        let (mut xh_so_far, mut xl_so_far) = (x[p + n - 1], x[p + n - 2]);
-        for &len in &self.backward[..n / 2] {
-            let (hi, lo) = (k - 1, k - 2);
-            let (ul, uh) = upper[lo * s..(hi + 1) * s].split_at(s);
-            let xh = xh_so_far * self.inv_diag[hi];
-            x[p + hi] = xh;
-            let xl = (xl_so_far - uh[s - 1] * xh) * self.inv_diag[lo];
-            x[p + lo] = xl;
-            xh_so_far = (x[p + lo - 1] - uh[s - 2] * xh) - ul[s - 1] * xl;
-            xl_so_far = (x[p + lo - 2] - uh[s - 3] * xh) - ul[s - 2] * xl;
+        for &len in &self.backward[..n / 4] {
+            let (hi, lo) = (k - 1, k - 4);
+            let col = |c: usize| &upper[c * s..(c + 1) * s];
+            let (ua, ub, uc, ud) = (col(hi), col(hi - 1), col(hi - 2), col(lo));
+            let inv = &self.inv_diag[lo..=hi];
+            // Entry t of column c is row c - s + t: row hi - i of column hi - j at s - i + j.
+            let xa = x[p + hi] * inv[3];
+            let xb = (x[p + hi - 1] - ua[s - 1] * xa) * inv[2];
+            let xc = ((x[p + hi - 2] - ua[s - 2] * xa) - ub[s - 1] * xb) * inv[1];
+            let xd = (((x[p + lo] - ua[s - 3] * xa) - ub[s - 2] * xb) - uc[s - 1] * xc) * inv[0];
+            x[p + hi] = xa;
+            x[p + hi - 1] = xb;
+            x[p + hi - 2] = xc;
+            x[p + lo] = xd;
             let rows = &mut x[p + lo - len..p + lo];
-            two_columns(simd, rows, &uh[s - 1 - len..s - 1], &ul[s - len..s], xh, xl);
-            k -= 2;
+            let a = [
+                &ua[s - 3 - len..s - 3],
+                &ub[s - 2 - len..s - 2],
+                &uc[s - 1 - len..s - 1],
+                &ud[s - len..s],
+            ];
+            four_columns(simd, rows, a, [xa, xb, xc, xd]);
+            k -= 4;
         }
-        if k == 1 {
-            x[p] = xh_so_far * self.inv_diag[0];
+        // The first columns one by one.
+        for c in (0..k).rev() {
+            x[p + c] *= self.inv_diag[c];
+            let xc = x[p + c];
+            let c0 = c.saturating_sub(self.b);
+            let u = &upper[c * s + s + c0 - c..c * s + s];
+            for (xi, u) in x[p + c0..p + c].iter_mut().zip(u) {
+                *xi -= u * xc;
+            }
         }
     }
 }
@@ -414,23 +428,6 @@ fn four_columns<S: Simd>(simd: S, r: &mut [f64], a: [&[f64]; 4], x: [f64; 4]) {
     let tails = av[0].1.iter().zip(av[1].1).zip(av[2].1.iter().zip(av[3].1));
     for (r, ((a0, a1), (a2, a3))) in rt.iter_mut().zip(tails) {
         *r = (((*r - a0 * x[0]) - a1 * x[1]) - a2 * x[2]) - a3 * x[3];
-    }
-}
-
-/// `r = (r - a x0) - c x1`, entry by entry (a, c as long as r): separate products and
-/// differences, never fused, so that every vector width gives the same bits.
-#[inline(always)]
-fn two_columns<S: Simd>(simd: S, r: &mut [f64], a: &[f64], c: &[f64], x0: f64, x1: f64) {
-    let (rv, rt) = S::as_mut_simd_f64s(r);
-    let (av, at) = S::as_simd_f64s(a);
-    let (cv, ct) = S::as_simd_f64s(c);
-    let (x0v, x1v) = (simd.splat_f64s(x0), simd.splat_f64s(x1));
-    for ((r, a), c) in rv.iter_mut().zip(av).zip(cv) {
-        let t = simd.sub_f64s(*r, simd.mul_f64s(*a, x0v));
-        *r = simd.sub_f64s(t, simd.mul_f64s(*c, x1v));
-    }
-    for ((r, a), c) in rt.iter_mut().zip(at).zip(ct) {
-        *r = (*r - a * x0) - c * x1;
     }
 }
 
