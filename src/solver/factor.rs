@@ -8,10 +8,20 @@
 //! gyroscopic correction `S^-1 (-(1 + alpha) dD1 v_est + alpha dD0 v0)`, `v_est = v0 + h a0`,
 //! when the actual speeds differ from the factorised ones (its error is second order in h
 //! times the relative speed difference).
+//!
+//! Everything of the step lives in that order: the predictor's vectors, the rows of
+//! `[K | D]` (one pass over `[x; y]`), the padded banded solve, and `S^-1 B`, so that
+//! `u1 = ut - z + sum_c (S^-1 B)_c t_c` over the nonzero load terms `t_c` (q, then the
+//! elements' forces) is a few vector passes that also check the result; the state is
+//! gathered from the caller's order at the start and scattered back when a step is accepted.
+//! Each entry sees the same operations in the same order as the plain kernels, so the
+//! results do not depend on this layout.
 
 use faer::Mat;
+use faer::traits::pulp::{Simd, WithSimd};
 
 use super::band::{BandLu, Csr, PivotError, reverse_cuthill_mckee};
+use super::product::StiffDamp;
 use super::system::{Hht, LinearSystem};
 
 /// The effective matrix could not be factorised for the step h.
@@ -40,15 +50,26 @@ pub struct Factorization {
     perm: Vec<usize>,
     pos: Vec<usize>,
     lu: BandLu,
-    k: Csr,
-    /// `D = C + Omega_L G_LP + Omega_H G_HP` at the factorised speeds.
-    d: Csr,
+    /// The rows of `[K | D]`, `D = C + Omega_L G_LP + Omega_H G_HP` at the factorised speeds,
+    /// in the factorised order.
+    kd: StiffDamp,
+    /// G_LP and G_HP in the factorised order.
     g_lp: Csr,
     g_hp: Csr,
-    /// `S^-1 B`, n x m.
-    pb: Mat<f64>,
+    /// `S^-1 B` in the factorised order, by columns of n rounded up to 4 rows (the rows past
+    /// n zero): entry (r, c) at `c np + r`.
+    pb: Vec<f64>,
+    /// Load columns m.
+    m: usize,
     /// A column buffer for refactorisation.
     col: Vec<f64>,
+    /// Counts the factorisations made in this one (by [`Self::refactor`]).
+    generation: u64,
+}
+
+/// The rows of the vectors of the corrector: n rounded up to a multiple of 4.
+fn padded_rows(n: usize) -> usize {
+    n.div_ceil(4) * 4
 }
 
 /// The coefficients `c0 = 1 / (beta h^2)`, `c1 = gamma / (beta h)` of the HHT relations.
@@ -100,18 +121,24 @@ impl Factorization {
         let d_pattern = |i: usize, j: usize| {
             sys.c[(i, j)] != 0.0 || sys.g_lp[(i, j)] != 0.0 || sys.g_hp[(i, j)] != 0.0
         };
+        // 32-bit indices hold any system whose dense n x n matrices fit in memory; one that
+        // does not fit them cannot be stepped either.
+        let kd = StiffDamp::new(&csr(sys.k), &Csr::from_fn(n, n, d_pattern, d), &perm, &pos)
+            .ok_or(FactorError::NotFinite { h })?;
+        let m = sys.b.ncols();
         let mut f = Self {
             h,
             omega,
+            lu,
+            kd,
+            g_lp: csr(sys.g_lp).permuted(&perm, &pos),
+            g_hp: csr(sys.g_hp).permuted(&perm, &pos),
             perm,
             pos,
-            lu,
-            k: csr(sys.k),
-            d: Csr::from_fn(n, n, d_pattern, d),
-            g_lp: csr(sys.g_lp),
-            g_hp: csr(sys.g_hp),
-            pb: Mat::zeros(n, sys.b.ncols()),
+            pb: vec![0.0; padded_rows(n) * m],
+            m,
             col: vec![0.0; n],
+            generation: 0,
         };
         f.solve_b(sys.b)?;
         Ok(f)
@@ -124,11 +151,11 @@ impl Factorization {
                 self.col[new] = b[(old, c)];
             }
             self.lu.solve_in_place(&mut self.col);
-            for (new, &old) in self.perm.iter().enumerate() {
-                self.pb[(old, c)] = self.col[new];
+            for (r, &v) in self.col.iter().enumerate() {
+                self.pb[c * padded_rows(self.col.len()) + r] = v;
             }
         }
-        if self.pb.as_ref().norm_max().is_nan() {
+        if self.pb.iter().any(|v| v.is_nan()) {
             return Err(FactorError::NotFinite { h: self.h });
         }
         Ok(())
@@ -157,13 +184,19 @@ impl Factorization {
         });
         // Mark the speeds unusable until all of it is done.
         self.h = f64::NAN;
+        self.generation = self.generation.wrapping_add(1);
         factored.map_err(|e| pivot_error(h, &self.perm, e))?;
-        self.d.refill(d);
+        self.kd.refill_d(d);
         self.solve_b(sys.b)
             .map_err(|_| FactorError::NotFinite { h })?;
         self.h = h;
         self.omega = omega;
         Ok(())
+    }
+
+    /// Changes with every refactorisation.
+    pub(super) fn generation(&self) -> u64 {
+        self.generation
     }
 
     /// The step size factorised for.
@@ -185,18 +218,14 @@ impl Factorization {
         self.lu.bandwidth()
     }
 
-    /// `S^-1 B`.
-    pub(super) fn pb(&self) -> &Mat<f64> {
-        &self.pb
-    }
-
-    /// Column c of `S^-1 B`.
-    pub(super) fn pb_col(&self, c: usize) -> &[f64] {
-        self.pb.col_as_slice(c)
+    /// The linear part of the step last predicted into `ws`, for the condensed iteration.
+    pub(super) fn linear_part<'a>(&'a self, ws: &'a Predictor) -> LinearPart<'a> {
+        LinearPart { f: self, ws }
     }
 
     /// `u_lin` of the step from (u0, v0, a0) with the load combination q, from speeds0 to
-    /// speeds1 (see the module header); `ut`, `vt` and `u_lin` land in `ws`.
+    /// speeds1 (see the module header), in `ws`: `ut`, `vt`, the solved `z` and the load terms
+    /// of q (its nonzero entries, in column order).
     #[allow(clippy::too_many_arguments)]
     pub(super) fn predict(
         &self,
@@ -209,21 +238,26 @@ impl Factorization {
         speeds0: [f64; 2],
         speeds1: [f64; 2],
     ) {
-        let n = u0.len();
+        let n = self.perm.len();
         let h = self.h;
         let (beta, gamma, alpha) = (hht.beta(), hht.gamma(), hht.alpha);
-        for i in 0..n {
-            let (u, v, a) = (u0[i], v0[i], a0[i]);
-            let ut = u + h * v + h * h * (0.5 - beta) * a;
-            let vt = v + h * (1.0 - gamma) * a;
-            ws.ut[i] = ut;
-            ws.vt[i] = vt;
-            ws.x[i] = (1.0 + alpha) * ut - alpha * u;
-            ws.y[i] = (1.0 + alpha) * vt - alpha * v;
-            ws.w[i] = 0.0;
+        // The state in the factorised order, then the predictors in one pass over it.
+        let gathered = ws.u0.iter_mut().zip(&mut ws.v0).zip(&mut ws.a0);
+        for (((u, v), a), &i) in gathered.zip(&self.perm) {
+            (*u, *v, *a) = (u0[i], v0[i], a0[i]);
         }
-        self.k.mul_add(&ws.x, 1.0, &mut ws.w);
-        self.d.mul_add(&ws.y, 1.0, &mut ws.w);
+        let (xs, ys) = ws.xy[..2 * n].split_at_mut(n);
+        let ends = ws.ut.iter_mut().zip(&mut ws.vt).zip(xs.iter_mut().zip(ys));
+        let starts = ws.u0.iter().zip(&ws.v0).zip(&ws.a0);
+        for (((ut, vt), (x, y)), ((&u, &v), &a)) in ends.zip(starts) {
+            *ut = u + h * v + h * h * (0.5 - beta) * a;
+            *vt = v + h * (1.0 - gamma) * a;
+            *x = (1.0 + alpha) * *ut - alpha * u;
+            *y = (1.0 + alpha) * *vt - alpha * v;
+        }
+        let p = self.lu.padding();
+        let w = &mut ws.z[p..p + n];
+        self.kd.apply(&ws.xy, w);
         let d_lp = (speeds1[0] - self.omega[0], speeds0[0] - self.omega[0]);
         let d_hp = (speeds1[1] - self.omega[1], speeds0[1] - self.omega[1]);
         for (g, (d1, d0)) in [(&self.g_lp, d_lp), (&self.g_hp, d_hp)] {
@@ -231,26 +265,160 @@ impl Factorization {
                 continue;
             }
             // w -= correction force, i.e. w += G ((1 + alpha) d1 v_est - alpha d0 v0).
-            for i in 0..n {
-                let vest = v0[i] + h * a0[i];
-                ws.corr[i] = (1.0 + alpha) * d1 * vest - alpha * d0 * v0[i];
+            for ((c, &v), &a) in ws.corr.iter_mut().zip(&ws.v0).zip(&ws.a0) {
+                let vest = v + h * a;
+                *c = (1.0 + alpha) * d1 * vest - alpha * d0 * v;
             }
-            g.mul_add(&ws.corr, 1.0, &mut ws.w);
+            g.mul_add(&ws.corr, 1.0, w);
         }
-        for (new, &old) in self.perm.iter().enumerate() {
-            ws.z[new] = ws.w[old];
-        }
-        self.lu.solve_in_place(&mut ws.z);
-        for i in 0..n {
-            ws.u_lin[i] = ws.ut[i] - ws.z[self.pos[i]];
-        }
-        for (c, &qc) in q.iter().enumerate() {
-            if qc != 0.0 {
-                for (o, p) in ws.u_lin.iter_mut().zip(self.pb.col_as_slice(c)) {
-                    *o += p * qc;
-                }
+        self.lu.solve_padded(&mut ws.z);
+        ws.terms.clear();
+        ws.terms.extend(
+            q.iter()
+                .enumerate()
+                .filter(|(_, q)| **q != 0.0)
+                .map(|(c, q)| (c, *q)),
+        );
+    }
+
+    /// `u1 = ut - z + sum_c (S^-1 B)_c t_c` over `ws`'s load terms, into `ws`; `Err` with the
+    /// largest magnitude (NaN ignored) if it is not finite or exceeds `limit`.
+    pub(super) fn correct(
+        &self,
+        ws: &mut Predictor,
+        limit: f64,
+        c0: f64,
+        gamma_h: f64,
+    ) -> Result<(), f64> {
+        let n = self.perm.len();
+        // Finite and within the limit: `|u| <= limit` with a finite limit (false for NaN).
+        let limit = limit.min(f64::MAX);
+        let ok = self.lu.arch().dispatch(Correct {
+            f: self,
+            ws,
+            limit,
+            c0,
+            gamma_h,
+        });
+        if !ok {
+            let mut max_u: f64 = 0.0;
+            let mut finite = true;
+            for &[u, ..] in &ws.end[..n] {
+                finite &= u.is_finite();
+                max_u = max_u.max(u.abs());
+            }
+            if !finite || max_u > limit {
+                return Err(max_u);
             }
         }
+        Ok(())
+    }
+
+    /// The pass of [`Self::correct`]: `u1 = ut - z`, plus each load term's column of
+    /// `S^-1 B` in turn, then `a1 = c0 (u1 - ut)` and `v1 = vt + gamma h a1`; whether every
+    /// row is finite and within `limit` (the rows past n are zero).
+    #[inline(always)]
+    fn correct_rows(&self, ws: &mut Predictor, limit: f64, c0: f64, gamma_h: f64) -> bool {
+        let np = ws.ut.len();
+        let p = self.lu.padding();
+        let (u1, ut, vt, z) = (
+            &mut ws.u1[..np],
+            &ws.ut[..np],
+            &ws.vt[..np],
+            &ws.z[p..p + np],
+        );
+        for ((u, t), z) in u1.iter_mut().zip(ut).zip(z) {
+            *u = t - z;
+        }
+        for &(c, t) in &ws.terms {
+            let col = &self.pb[c * np..(c + 1) * np];
+            for (u, p) in u1.iter_mut().zip(col) {
+                *u += p * t;
+            }
+        }
+        let mut ok = true;
+        for (((end, &u), t), vt) in ws.end.iter_mut().zip(&*u1).zip(ut).zip(vt) {
+            let a = c0 * (u - t);
+            *end = [u, vt + gamma_h * a, a, 0.0];
+            ok &= u.abs() <= limit;
+        }
+        ok
+    }
+
+    /// The accepted step from `ws` (after [`Self::correct`]) into the caller's order.
+    pub(super) fn accept(&self, ws: &Predictor, u: &mut [f64], v: &mut [f64], a: &mut [f64]) {
+        let outs = u.iter_mut().zip(v.iter_mut()).zip(a.iter_mut());
+        for (((u, v), a), &r) in outs.zip(&self.pos) {
+            [*u, *v, *a, _] = ws.end[r];
+        }
+    }
+}
+
+/// [`Factorization::correct`]'s pass as an operation for the widest vectors the processor
+/// has.
+struct Correct<'a> {
+    f: &'a Factorization,
+    ws: &'a mut Predictor,
+    limit: f64,
+    c0: f64,
+    gamma_h: f64,
+}
+
+impl WithSimd for Correct<'_> {
+    type Output = bool;
+
+    #[inline(always)]
+    fn with_simd<S: Simd>(self, _simd: S) -> bool {
+        self.f
+            .correct_rows(self.ws, self.limit, self.c0, self.gamma_h)
+    }
+}
+
+/// The linear part of a step at the caller's DOFs: what the condensed iteration reads.
+pub(super) struct LinearPart<'a> {
+    f: &'a Factorization,
+    ws: &'a Predictor,
+}
+
+impl LinearPart<'_> {
+    /// The number of DOFs n.
+    pub fn order(&self) -> usize {
+        self.f.perm.len()
+    }
+
+    /// The number of load columns m.
+    pub fn columns(&self) -> usize {
+        self.f.m
+    }
+
+    /// Row i of `S^-1 B`: entry c at `c np`.
+    fn pb_row(&self, i: usize) -> (&[f64], usize) {
+        (&self.f.pb[self.f.pos[i]..], self.ws.ut.len())
+    }
+
+    /// Entry (i, c) of `S^-1 B`.
+    pub fn pb(&self, i: usize, c: usize) -> f64 {
+        let (row, np) = self.pb_row(i);
+        row[c * np]
+    }
+
+    /// `u_lin[i] = ut[i] - z[i] + sum_c (S^-1 B)_ic q_c`.
+    pub fn u_lin(&self, i: usize) -> f64 {
+        let r = self.f.pos[i];
+        let mut u = self.ws.ut[r] - self.ws.z[self.f.lu.padding() + r];
+        let (row, np) = self.pb_row(i);
+        for &(c, q) in &self.ws.terms {
+            u += row[c * np] * q;
+        }
+        u
+    }
+
+    pub fn ut(&self, i: usize) -> f64 {
+        self.ws.ut[self.f.pos[i]]
+    }
+
+    pub fn vt(&self, i: usize) -> f64 {
+        self.ws.vt[self.f.pos[i]]
     }
 }
 
@@ -264,32 +432,52 @@ fn pivot_error(h: f64, perm: &[usize], e: PivotError) -> FactorError {
     }
 }
 
-/// Preallocated vectors of the linear part of a step (n each).
+/// Preallocated vectors of the linear part of a step, in the factorised order.
 #[derive(Debug, Clone)]
 pub(super) struct Predictor {
-    pub ut: Vec<f64>,
-    pub vt: Vec<f64>,
-    /// The part of u1 that does not depend on the nonlinear forces.
-    pub u_lin: Vec<f64>,
-    x: Vec<f64>,
-    y: Vec<f64>,
-    w: Vec<f64>,
+    /// `ut`, `vt` (n rounded up to 4, the rows past n zero).
+    ut: Vec<f64>,
+    vt: Vec<f64>,
+    /// `u1`, and the step's end `[u1, v1, a1, 0]` per row (n rounded up to 4 each).
+    u1: Vec<f64>,
+    end: Vec<[f64; 4]>,
+    /// `[x; y]` (2n).
+    xy: Vec<f64>,
+    /// The banded solve's vector, padded on both sides ([`BandLu::padding`]).
     z: Vec<f64>,
     corr: Vec<f64>,
+    /// The state at the start of the step (n each).
+    u0: Vec<f64>,
+    v0: Vec<f64>,
+    a0: Vec<f64>,
+    /// The nonzero load terms `(column, coefficient)` of `u1`.
+    terms: Vec<(usize, f64)>,
 }
 
 impl Predictor {
-    pub fn new(n: usize) -> Self {
-        let z = || vec![0.0; n];
+    /// For the factorisations of this system (all share the ordering and the bandwidth), with
+    /// room for `terms` load terms (the load columns and every element's coordinates).
+    pub fn new(f: &Factorization, terms: usize) -> Self {
+        let n = f.perm.len();
+        let np = padded_rows(n);
+        let z = |len: usize| vec![0.0; len];
         Self {
-            ut: z(),
-            vt: z(),
-            u_lin: z(),
-            x: z(),
-            y: z(),
-            w: z(),
-            z: z(),
-            corr: z(),
+            ut: z(np),
+            vt: z(np),
+            u1: z(np),
+            end: vec![[0.0; 4]; np],
+            xy: z(f.kd.input_len()),
+            z: z(np + 2 * f.lu.padding()),
+            corr: z(n),
+            u0: z(n),
+            v0: z(n),
+            a0: z(n),
+            terms: Vec::with_capacity(terms),
         }
+    }
+
+    /// Add the load term `coef` of column c to `u1`.
+    pub fn add_term(&mut self, c: usize, coef: f64) {
+        self.terms.push((c, coef));
     }
 }

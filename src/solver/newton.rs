@@ -21,10 +21,9 @@
 
 use std::ops::Range;
 
-use faer::Mat;
-
 use super::dense::{gemm, gemv, lu_in_place, lu_solve, norm};
 use super::element::{ElementContext, ElementResponse, LocalMotion, NonlinearElement};
+use super::factor::LinearPart;
 
 /// Newton iterations allowed per step before the step is refused.
 pub const NEWTON_MAX_ITER: usize = 40;
@@ -143,20 +142,19 @@ struct Responses {
 
 /// What the iteration needs from the linear part of the step.
 pub(super) struct Linear<'a> {
-    /// `S^-1 B` (n x load columns).
-    pub pb: &'a Mat<f64>,
+    /// `S^-1 B`, `u_lin`, `ut` and `vt` at the DOFs.
+    pub part: LinearPart<'a>,
     /// `1 + alpha`, `c0`, `c1`.
     pub a1: f64,
     pub c0: f64,
     pub c1: f64,
-    /// `u_lin`, `ut`, `vt` (n each).
-    pub u_lin: &'a [f64],
-    pub ut: &'a [f64],
-    pub vt: &'a [f64],
     /// The load amplitudes at the start of the step.
     pub p0: &'a [f64],
     /// Whether an element acted at the start of the step.
     pub acted: bool,
+    /// Which factorisation `part` is of: a key that changes whenever its `S^-1 B` may have
+    /// (the gathered `P_e` are kept while it stays the same).
+    pub factor_key: (usize, u64),
 }
 
 /// The condensed Newton iteration and its buffers.
@@ -184,6 +182,8 @@ pub(super) struct Condensed {
     /// The Jacobian (m x m), and the LU row swaps (m).
     jac: Vec<f64>,
     swaps: Vec<usize>,
+    /// The factorisation `p` was gathered from, if it is current.
+    p_key: Option<(usize, u64)>,
 }
 
 impl Condensed {
@@ -209,6 +209,7 @@ impl Condensed {
         if self.union.same(elements.clone()) {
             return Ok(());
         }
+        self.p_key = None;
         self.union.build(elements, n, cols)?;
         let m = self.union.dofs.len();
         let local = self.union.local.len();
@@ -266,13 +267,13 @@ impl Condensed {
         ctx: &ElementContext,
         elements: &mut [&mut dyn NonlinearElement],
     ) -> Result<(), NewtonError> {
-        let (n, cols) = (lin.pb.nrows(), lin.pb.ncols());
+        let (n, cols) = (lin.part.order(), lin.part.columns());
         self.prepare(elements.iter().map(|e| &**e), n, cols)?;
         let m = self.union.dofs.len();
         for (u, &i) in self.union.dofs.iter().enumerate() {
-            self.z_lin[u] = lin.u_lin[i];
-            self.ut[u] = lin.ut[i];
-            self.vt[u] = lin.vt[i];
+            self.z_lin[u] = lin.part.u_lin(i);
+            self.ut[u] = lin.part.ut(i);
+            self.vt[u] = lin.part.vt(i);
         }
         let forces_before = (0..self.union.elements()).any(|e| {
             let col0 = self.union.columns[e];
@@ -354,13 +355,17 @@ impl Condensed {
 
     /// `P_e = (1 + alpha) (S^-1 B_e)[c, :]` side by side.
     fn gather_p(&mut self, lin: &Linear<'_>) {
+        if self.p_key == Some(lin.factor_key) {
+            return;
+        }
+        self.p_key = Some(lin.factor_key);
         let m = self.union.dofs.len();
         for e in 0..self.union.elements() {
             for (j, k) in self.union.coords(e).enumerate() {
-                let pb = lin.pb.col_as_slice(self.union.columns[e] + j);
+                let c = self.union.columns[e] + j;
                 let col = &mut self.p[k * m..(k + 1) * m];
                 for (pu, &i) in col.iter_mut().zip(&self.union.dofs) {
-                    *pu = pb[i] * lin.a1;
+                    *pu = lin.part.pb(i, c) * lin.a1;
                 }
             }
         }
@@ -448,10 +453,10 @@ impl Condensed {
     /// `I + sum_e P_e (K_e + c1 C_e + c0 M_e) G_e` from the last evaluation.
     fn jacobian(&mut self, lin: &Linear<'_>) {
         let m = self.union.dofs.len();
-        for j in 0..m {
-            for i in 0..m {
-                self.jac[j * m + i] = if i == j { 1.0 } else { 0.0 };
-            }
+        let jac = &mut self.jac[..m * m];
+        jac.fill(0.0);
+        for d in jac.iter_mut().step_by(m + 1) {
+            *d = 1.0;
         }
         for e in 0..self.union.elements() {
             let c = self.union.coords(e);
