@@ -434,6 +434,7 @@ fn four_columns<S: Simd>(simd: S, r: &mut [f64], a: [&[f64]; 4], x: [f64; 4]) {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::solver::tests::{bits, rng};
 
     #[test]
     fn band_lu_solves_a_banded_system() {
@@ -503,19 +504,6 @@ mod tests {
             .max()
             .unwrap();
         assert_eq!(bw, 1);
-    }
-
-    /// xorshift64*: reproducible numbers in [-1, 1).
-    fn rng(state: &mut u64) -> f64 {
-        *state ^= *state >> 12;
-        *state ^= *state << 25;
-        *state ^= *state >> 27;
-        let x = state.wrapping_mul(0x2545_f491_4f6c_dd1d);
-        (x >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-    }
-
-    fn bits(x: &[f64]) -> Vec<u64> {
-        x.iter().map(|v| v.to_bits()).collect()
     }
 
     /// The padded two-column sweeps give the bits of the plain substitutions, for even and

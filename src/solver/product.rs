@@ -181,19 +181,7 @@ impl WithSimd for Apply<'_> {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    /// xorshift64*: reproducible numbers in [-1, 1).
-    fn rng(state: &mut u64) -> f64 {
-        *state ^= *state >> 12;
-        *state ^= *state << 25;
-        *state ^= *state >> 27;
-        let x = state.wrapping_mul(0x2545_f491_4f6c_dd1d);
-        (x >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-    }
-
-    fn bits(x: &[f64]) -> Vec<u64> {
-        x.iter().map(|v| v.to_bits()).collect()
-    }
+    use crate::solver::tests::{bits, rng};
 
     /// `[K | D][x; y]` four rows at a time, in a new order, gives the bits of `K x + D y` with
     /// the plain products, for rows of every length from empty to past two blocks.

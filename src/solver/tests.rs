@@ -5,6 +5,20 @@ use nalgebra::{DMatrix, DVector};
 
 use super::*;
 
+/// xorshift64*: reproducible numbers in [-1, 1), for the kernels' randomised tests.
+pub(super) fn rng(state: &mut u64) -> f64 {
+    *state ^= *state >> 12;
+    *state ^= *state << 25;
+    *state ^= *state >> 27;
+    let x = state.wrapping_mul(0x2545_f491_4f6c_dd1d);
+    (x >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+}
+
+/// The bit patterns of x, to compare results bit for bit.
+pub(super) fn bits(x: &[f64]) -> Vec<u64> {
+    x.iter().map(|v| v.to_bits()).collect()
+}
+
 fn settings(alpha: f64) -> Settings {
     Settings {
         hht: Hht { alpha },
