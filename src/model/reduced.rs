@@ -288,22 +288,7 @@ fn interior_modes(k: &Mat<f64>, m: &Mat<f64>, modes: usize) -> Result<Mat<f64>, 
     let mut solved: Vec<(Vec<usize>, Vec<f64>, Mat<f64>)> = Vec::new();
     for idx in parts(k, m) {
         let (kp, mp) = (block(k, &idx, &idx), block(m, &idx, &idx));
-        let np = idx.len();
-        let llt = mp
-            .llt(Side::Lower)
-            .map_err(|_| ReductionError::MassNotDefinite { interior: n })?;
-        let l = llt.L();
-        let mut x = kp;
-        l.solve_lower_triangular_in_place(x.as_mut());
-        let mut s = x.transpose().to_owned();
-        l.solve_lower_triangular_in_place(s.as_mut());
-        let s = Mat::from_fn(np, np, |i, j| 0.5 * (s[(i, j)] + s[(j, i)]));
-        let eig = s
-            .self_adjoint_eigen(Side::Lower)
-            .map_err(|_| ReductionError::Eigen { interior: n })?;
-        let vals = (0..np).map(|j| eig.S().column_vector()[j]).collect();
-        let mut vecs = eig.U().to_owned();
-        l.transpose().solve_upper_triangular_in_place(vecs.as_mut());
+        let (vals, vecs) = pencil_eigen(kp, &mp, n)?;
         solved.push((idx, vals, vecs));
     }
     // The lowest eigenvalues over all parts, and how many each part gives.
@@ -350,21 +335,35 @@ fn rayleigh_ritz(phi: &Mat<f64>, k: &Mat<f64>, m: &Mat<f64>) -> Result<Mat<f64>,
     let sym = |a: Mat<f64>| Mat::from_fn(n, n, |i, j| 0.5 * (a[(i, j)] + a[(j, i)]));
     let kp = sym(phi.transpose() * k * phi);
     let mp = sym(phi.transpose() * m * phi);
-    let llt = mp
+    let (_, q) = pencil_eigen(kp, &mp, interior)?;
+    Ok(phi * q)
+}
+
+/// The eigenvalues (ascending) and M-normalised eigenvectors of the symmetric pencil (K, M),
+/// from the symmetric `L^-1 K L^-T y = lambda y` with `M = L L^T` (symmetrised against
+/// rounding) and `x = L^-T y`; `interior` is the interior's size, for the errors.
+fn pencil_eigen(
+    k: Mat<f64>,
+    m: &Mat<f64>,
+    interior: usize,
+) -> Result<(Vec<f64>, Mat<f64>), ReductionError> {
+    let n = k.nrows();
+    let llt = m
         .llt(Side::Lower)
         .map_err(|_| ReductionError::MassNotDefinite { interior })?;
     let l = llt.L();
-    let mut x = kp;
+    let mut x = k;
     l.solve_lower_triangular_in_place(x.as_mut());
     let mut s = x.transpose().to_owned();
     l.solve_lower_triangular_in_place(s.as_mut());
-    let s = sym(s);
+    let s = Mat::from_fn(n, n, |i, j| 0.5 * (s[(i, j)] + s[(j, i)]));
     let eig = s
         .self_adjoint_eigen(Side::Lower)
         .map_err(|_| ReductionError::Eigen { interior })?;
-    let mut q = eig.U().to_owned();
-    l.transpose().solve_upper_triangular_in_place(q.as_mut());
-    Ok(phi * q)
+    let vals = (0..n).map(|j| eig.S().column_vector()[j]).collect();
+    let mut vecs = eig.U().to_owned();
+    l.transpose().solve_upper_triangular_in_place(vecs.as_mut());
+    Ok((vals, vecs))
 }
 
 impl Reduction {
