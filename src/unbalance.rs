@@ -77,7 +77,39 @@ pub struct DiscResponse {
     pub mass: [f64; 9],
 }
 
+/// The nonzero entries of one disc's forces and tangents (see the module header).
+#[derive(Debug, Clone, Copy)]
+struct Law {
+    force: [f64; 3],
+    /// `K[x, theta]`, `K[y, theta]`, `K[theta, theta]`.
+    stiffness: [f64; 3],
+    /// `C[x, theta]`, `C[y, theta]`.
+    damping: [f64; 2],
+    /// `M[x, theta] = M[theta, x]`, `M[y, theta] = M[theta, y]`.
+    mass: [f64; 2],
+}
+
 impl DiscUnbalance {
+    /// The law's nonzero entries at `x`, `y`, `theta` accelerations `qdd`, `theta`, its rate
+    /// `theta_d` and the spool's motion.
+    #[inline(always)]
+    fn law(&self, qdd: [f64; 3], theta: f64, theta_d: f64, spool: SpoolMotion) -> Law {
+        let SpoolMotion { phi, omega, accel } = spool;
+        let u = self.amount;
+        let (s, c) = (phi + theta + self.phase).sin_cos();
+        let w = omega + theta_d;
+        let a = accel + qdd[2];
+        let fx = u * (w * w * c + a * s);
+        let fy = u * (w * w * s - a * c);
+        let tz = u * (qdd[0] * s - qdd[1] * c);
+        Law {
+            force: [fx, fy, tz],
+            stiffness: [fy, -fx, -u * (qdd[0] * c + qdd[1] * s)],
+            damping: [-2.0 * u * w * c, -2.0 * u * w * s],
+            mass: [-u * s, u * c],
+        }
+    }
+
     /// The law at the disc's motion and its spool's.
     pub fn evaluate(
         &self,
@@ -86,30 +118,33 @@ impl DiscUnbalance {
         qdd: [f64; 3],
         spool: SpoolMotion,
     ) -> DiscResponse {
-        let SpoolMotion { phi, omega, accel } = spool;
-        let u = self.amount;
-        let (s, c) = (phi + q[2] + self.phase).sin_cos();
-        let w = omega + qd[2];
-        let a = accel + qdd[2];
-        let fx = u * (w * w * c + a * s);
-        let fy = u * (w * w * s - a * c);
-        let tz = u * (qdd[0] * s - qdd[1] * c);
+        let l = self.law(qdd, q[2], qd[2], spool);
         // Column-major 3 x 3: entry (row i, column j) at 3 j + i; theta is column 2.
         let mut r = DiscResponse {
-            force: [fx, fy, tz],
+            force: l.force,
             ..Default::default()
         };
-        r.stiffness[6] = fy;
-        r.stiffness[7] = -fx;
-        r.stiffness[8] = -u * (qdd[0] * c + qdd[1] * s);
-        r.damping[6] = -2.0 * u * w * c;
-        r.damping[7] = -2.0 * u * w * s;
-        r.mass[6] = -u * s;
-        r.mass[7] = u * c;
-        r.mass[2] = -u * s;
-        r.mass[5] = u * c;
+        r.stiffness[6..9].copy_from_slice(&l.stiffness);
+        r.damping[6..8].copy_from_slice(&l.damping);
+        r.mass[6..8].copy_from_slice(&l.mass);
+        r.mass[2] = l.mass[0];
+        r.mass[5] = l.mass[1];
         r
     }
+}
+
+/// Where disc k's tangent entries sit in the element's n x n column-major tangent (n = 3 x
+/// discs), in increasing order: `[theta, x]`, `[theta, y]`, `[x, theta]`, `[y, theta]`,
+/// `[theta, theta]` (row, column).
+fn disc_entries(k: usize, n: usize) -> [usize; 5] {
+    let (x, y, theta) = (3 * k, 3 * k + 1, 3 * k + 2);
+    [
+        x * n + theta,
+        y * n + theta,
+        theta * n + x,
+        theta * n + y,
+        theta * n + theta,
+    ]
 }
 
 /// Every disc's unbalance coupling as one element: local coordinates `[x, y, theta]` of disc 0,
@@ -120,16 +155,21 @@ pub struct UnbalanceElement {
     discs: Vec<DiscUnbalance>,
     dofs: Vec<Option<usize>>,
     first_column: usize,
+    /// Every disc's [`disc_entries`], in order.
+    pattern: Vec<usize>,
 }
 
 impl UnbalanceElement {
     /// For these discs, with the free DOF of each disc's `[x, y, theta]` (3 per disc, in
     /// order) and the first of their load columns.
     pub fn new(discs: Vec<DiscUnbalance>, dofs: Vec<Option<usize>>, first_column: usize) -> Self {
+        let n = 3 * discs.len();
+        let pattern = (0..discs.len()).flat_map(|k| disc_entries(k, n)).collect();
         Self {
             discs,
             dofs,
             first_column,
+            pattern,
         }
     }
 
@@ -190,48 +230,64 @@ impl NonlinearElement for UnbalanceElement {
         self.first_column..self.first_column + 3 * self.discs.len()
     }
 
+    fn tangent_pattern(&self) -> Option<&[usize]> {
+        Some(&self.pattern)
+    }
+
+    /// Writes, when acting, every disc's forces and its entries of the pattern (zero for a
+    /// disc without unbalance).
     fn evaluate(
         &mut self,
         x: &LocalMotion<'_>,
         ctx: &ElementContext,
         out: &mut ElementResponse<'_>,
     ) -> bool {
-        let n = 3 * self.discs.len();
-        let three = |v: &[f64], k: usize| {
-            let at = |j: usize| v.get(3 * k + j).copied().unwrap_or(0.0);
-            [at(0), at(1), at(2)]
-        };
-        let mut acts = false;
-        for (k, d) in self.discs.iter().enumerate() {
-            if d.amount == 0.0 {
-                continue;
-            }
-            acts = true;
-            let r = d.evaluate(
-                three(x.q, k),
-                three(x.qd, k),
-                three(x.qdd, k),
-                spool(ctx, d.spool),
-            );
-            if let Some(f) = out.force.get_mut(3 * k..3 * k + 3) {
-                f.copy_from_slice(&r.force);
-            }
-            for j in 0..3 {
-                // Disc k's block sits on the diagonal of the n x n column-major tangent:
-                // column 3 k + j, rows 3 k ..= 3 k + 2.
-                let at = (3 * k + j) * n + 3 * k;
-                for (dst, src) in [
-                    (&mut *out.stiffness, &r.stiffness),
-                    (&mut *out.damping, &r.damping),
-                    (&mut *out.mass, &r.mass),
-                ] {
-                    if let Some(e) = dst.get_mut(at..at + 3) {
-                        e.copy_from_slice(&src[3 * j..3 * j + 3]);
-                    }
-                }
-            }
+        if !self.active() {
+            return false;
         }
-        acts
+        let n = 3 * self.discs.len();
+        let ok = [x.q.len(), x.qd.len(), x.qdd.len(), out.force.len()]
+            .iter()
+            .all(|&l| l == n)
+            && [out.stiffness.len(), out.damping.len(), out.mass.len()]
+                .iter()
+                .all(|&l| l == n * n);
+        if !ok {
+            return false;
+        }
+        for (k, d) in self.discs.iter().enumerate() {
+            let [tx, ty, xt, yt, tt] = disc_entries(k, n);
+            let l = if d.amount == 0.0 {
+                Law {
+                    force: [0.0; 3],
+                    stiffness: [0.0; 3],
+                    damping: [0.0; 2],
+                    mass: [0.0; 2],
+                }
+            } else {
+                let b = 3 * k;
+                let qdd = [x.qdd[b], x.qdd[b + 1], x.qdd[b + 2]];
+                d.law(qdd, x.q[b + 2], x.qd[b + 2], spool(ctx, d.spool))
+            };
+            out.force[3 * k..3 * k + 3].copy_from_slice(&l.force);
+            let (k_, c_, m_) = (&mut *out.stiffness, &mut *out.damping, &mut *out.mass);
+            k_[tx] = 0.0;
+            k_[ty] = 0.0;
+            k_[xt] = l.stiffness[0];
+            k_[yt] = l.stiffness[1];
+            k_[tt] = l.stiffness[2];
+            c_[tx] = 0.0;
+            c_[ty] = 0.0;
+            c_[xt] = l.damping[0];
+            c_[yt] = l.damping[1];
+            c_[tt] = 0.0;
+            m_[tx] = l.mass[0];
+            m_[ty] = l.mass[1];
+            m_[xt] = l.mass[0];
+            m_[yt] = l.mass[1];
+            m_[tt] = 0.0;
+        }
+        true
     }
 }
 

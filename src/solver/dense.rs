@@ -84,11 +84,14 @@ fn gemv_sized(y: &mut [f64], a: &[f64], x: &[f64], rows: usize, cols: usize) {
 /// C and B with as many columns as `c.len() / rows`. Column by column in the order of `gemv`,
 /// skipping B's zero entries (a skipped term adds a signed zero: the sums are the same but for
 /// the sign of a zero), so that a mostly-zero B (an element's block-sparse tangent) costs only
-/// its nonzeros.
+/// its nonzeros. The iteration forms its products over the elements' tangent patterns in this
+/// order; this is the reference its tests compare with.
+#[cfg(test)]
 pub fn gemm(c: &mut [f64], a: &[f64], rows: usize, inner: usize, b: &[f64]) {
     sized!(rows, |r| gemm_sized(c, a, r, inner, b))
 }
 
+#[cfg(test)]
 #[inline(always)]
 fn gemm_sized(c: &mut [f64], a: &[f64], rows: usize, inner: usize, b: &[f64]) {
     if rows == 0 {

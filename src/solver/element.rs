@@ -34,8 +34,11 @@ pub struct LocalMotion<'a> {
     pub qdd: &'a [f64],
 }
 
-/// Where an element writes its forces and tangent for n local coordinates. Every entry arrives
-/// zeroed; the matrices are n x n, column-major. An element that does not act leaves it so.
+/// Where an element writes its forces and tangent for n local coordinates; the matrices are
+/// n x n, column-major. For an element without a [`NonlinearElement::tangent_pattern`] every
+/// entry arrives zeroed. For one with a pattern the entries outside it arrive zeroed, the
+/// forces and the pattern's entries hold what the element wrote when it last acted (zero if it
+/// did not act at its last evaluation). An element that does not act leaves it untouched.
 #[derive(Debug)]
 pub struct ElementResponse<'a> {
     /// Generalised forces g on the local coordinates.
@@ -64,6 +67,16 @@ pub trait NonlinearElement {
     /// The columns of B through which the local forces act, one per local coordinate, in
     /// order (as many as [`Self::dofs`]).
     fn load_columns(&self) -> Range<usize>;
+
+    /// The entries of the n x n tangent (positions `n j + i`, column-major, increasing) that
+    /// may be nonzero, fixed for the element's life; `None` (the default) for all of them.
+    /// An element that declares them promises, whenever it acts, to write all of its forces
+    /// and, in each of the three matrices, the same entries of the pattern every time (zero
+    /// ones included); it never writes outside the pattern. The iteration then neither
+    /// clears its buffers before each evaluation nor works on the entries outside it.
+    fn tangent_pattern(&self) -> Option<&[usize]> {
+        None
+    }
 
     /// Write the forces and the tangent at `x` into `out`; `true` if the element acts there
     /// (its force may be nonzero: a rub in contact). One that does not act has zero force and

@@ -21,7 +21,7 @@
 
 use std::ops::Range;
 
-use super::dense::{gemm, gemv, lu_in_place, lu_solve, norm};
+use super::dense::{gemv, lu_in_place, lu_solve, norm};
 use super::element::{ElementContext, ElementResponse, LocalMotion, NonlinearElement};
 use super::factor::LinearPart;
 
@@ -38,21 +38,47 @@ pub enum NewtonError {
     BadElement { element: usize },
 }
 
+/// One column of an element's `P_e T_e G_e` that lands in the Jacobian: union column
+/// `target` gets the sum, in order, of a column of `P_e` times an entry of `T_e` over the
+/// element's tangent entries `terms` (indices into [`Union::at`] and [`Union::pcol`]).
+#[derive(Debug, Clone, PartialEq)]
+struct JacColumn {
+    target: usize,
+    terms: Range<usize>,
+}
+
 /// The union of the elements' free DOFs and where each element's coordinates sit in it.
 #[derive(Debug, Clone, Default)]
 struct Union {
     /// The elements' DOF lists, concatenated, as given (to tell whether a set is the same).
     given: Vec<Option<usize>>,
+    /// The declared tangent patterns, concatenated (to tell whether a set is the same).
+    patterns: Vec<usize>,
+    /// Start of each element's pattern in `patterns` (one entry more than elements), and
+    /// whether it declared one.
+    pattern_starts: Vec<usize>,
+    declared: Vec<bool>,
     /// Free DOF of each condensed unknown, in order of first appearance.
     dofs: Vec<usize>,
-    /// Position in `dofs` of each element's local coordinates, concatenated.
-    local: Vec<Option<usize>>,
+    /// Position in `dofs` of each element's local coordinates, concatenated; a constrained
+    /// one reads the slot after the last, held at zero.
+    local: Vec<usize>,
     /// Start of each element's coordinates in `local` (one entry more than elements).
     starts: Vec<usize>,
     /// Start of each element's n x n tangent blocks (one entry more than elements).
     blocks: Vec<usize>,
     /// First load column of each element.
     columns: Vec<usize>,
+    /// Every element's tangent entries that may be nonzero (all of them for an element that
+    /// declares no pattern), in column-major order, concatenated: where each sits in the
+    /// tangent buffers, and the offset in `p` of the column of `P_e` it multiplies.
+    at: Vec<usize>,
+    pcol: Vec<usize>,
+    /// Start of each element's entries in `at` (one entry more than elements).
+    entries: Vec<usize>,
+    /// The Jacobian columns the entries feed: an element's free coordinates with entries,
+    /// element by element, each element's in order.
+    jac_columns: Vec<JacColumn>,
 }
 
 impl Union {
@@ -68,6 +94,14 @@ impl Union {
             if c.start != col || c.len() != b - a || el.dofs() != &self.given[a..b] {
                 return false;
             }
+            let (pa, pb) = (self.pattern_starts[e], self.pattern_starts[e + 1]);
+            let same_pattern = match el.tangent_pattern() {
+                Some(p) => self.declared[e] && p == &self.patterns[pa..pb],
+                None => !self.declared[e],
+            };
+            if !same_pattern {
+                return false;
+            }
             count += 1;
         }
         count == self.columns.len()
@@ -76,24 +110,43 @@ impl Union {
     /// The union for these elements in a system of n DOFs and `cols` load columns.
     fn build<'e>(
         &mut self,
-        elements: impl Iterator<Item = &'e dyn NonlinearElement>,
+        elements: impl Iterator<Item = &'e dyn NonlinearElement> + Clone,
         n: usize,
         cols: usize,
     ) -> Result<(), NewtonError> {
         self.given.clear();
+        self.patterns.clear();
+        self.pattern_starts.clear();
+        self.declared.clear();
         self.dofs.clear();
         self.local.clear();
         self.starts.clear();
         self.blocks.clear();
         self.columns.clear();
+        self.at.clear();
+        self.pcol.clear();
+        self.entries.clear();
+        self.jac_columns.clear();
         self.starts.push(0);
         self.blocks.push(0);
-        for (e, el) in elements.enumerate() {
+        self.pattern_starts.push(0);
+        for (e, el) in elements.clone().enumerate() {
             let dofs = el.dofs();
             let c = el.load_columns();
             if c.len() != dofs.len() || c.end > cols || dofs.iter().flatten().any(|&i| i >= n) {
                 return Err(NewtonError::BadElement { element: e });
             }
+            let ne = dofs.len();
+            let pattern = el.tangent_pattern();
+            if let Some(p) = pattern {
+                let increasing = p.windows(2).all(|w| w[0] < w[1]);
+                if !increasing || p.last().is_some_and(|&x| x >= ne * ne) {
+                    return Err(NewtonError::BadElement { element: e });
+                }
+                self.patterns.extend_from_slice(p);
+            }
+            self.declared.push(pattern.is_some());
+            self.pattern_starts.push(self.patterns.len());
             self.given.extend_from_slice(dofs);
             for d in dofs {
                 let at = d.map(|i| match self.dofs.iter().position(|&x| x == i) {
@@ -103,12 +156,50 @@ impl Union {
                         self.dofs.len() - 1
                     }
                 });
-                self.local.push(at);
+                self.local.push(at.unwrap_or(usize::MAX));
             }
             self.starts.push(self.local.len());
             let last = self.blocks[self.blocks.len() - 1];
-            self.blocks.push(last + dofs.len() * dofs.len());
+            self.blocks.push(last + ne * ne);
             self.columns.push(c.start);
+        }
+        // The constrained coordinates read the slot after the free ones.
+        let m = self.dofs.len();
+        for s in &mut self.local {
+            *s = (*s).min(m);
+        }
+        self.entries.push(0);
+        for e in 0..self.elements() {
+            let (c, b) = (self.coords(e), self.block(e));
+            let ne = c.len();
+            let (pa, pb) = (self.pattern_starts[e], self.pattern_starts[e + 1]);
+            let dense = 0..ne * ne;
+            let pattern: &mut dyn Iterator<Item = usize> = if self.declared[e] {
+                &mut self.patterns[pa..pb].iter().copied()
+            } else {
+                &mut dense.clone()
+            };
+            let first = self.at.len();
+            for pos in pattern {
+                let (row, col) = (pos % ne, pos / ne);
+                let slot = self.local[c.start + col];
+                let begins =
+                    self.at.len() == first || (self.at[self.at.len() - 1] - b.start) / ne != col;
+                self.at.push(b.start + pos);
+                self.pcol.push((c.start + row) * m);
+                if slot < m {
+                    let target = slot;
+                    let g = self.at.len() - 1;
+                    match self.jac_columns.last_mut() {
+                        Some(jc) if !begins && jc.target == target => jc.terms.end = g + 1,
+                        _ => self.jac_columns.push(JacColumn {
+                            target,
+                            terms: g..g + 1,
+                        }),
+                    }
+                }
+            }
+            self.entries.push(self.at.len());
         }
         Ok(())
     }
@@ -123,6 +214,10 @@ impl Union {
 
     fn block(&self, e: usize) -> Range<usize> {
         self.blocks[e]..self.blocks[e + 1]
+    }
+
+    fn entries(&self, e: usize) -> Range<usize> {
+        self.entries[e]..self.entries[e + 1]
     }
 }
 
@@ -162,7 +257,8 @@ pub(super) struct Linear<'a> {
 pub(super) struct Condensed {
     union: Union,
     ev: Responses,
-    // Condensed vectors (m each).
+    // Condensed vectors (m each; z, zn, qd and qdd with one slot more, held at zero, that
+    // the constrained coordinates read).
     z_lin: Vec<f64>,
     ut: Vec<f64>,
     vt: Vec<f64>,
@@ -176,8 +272,7 @@ pub(super) struct Condensed {
     qdd: Vec<f64>,
     /// `P_e` side by side: m x (total coordinates), column-major.
     p: Vec<f64>,
-    /// One element's `K + c1 C + c0 M` (n_e x n_e), and `P_e` times it (m x n_e).
-    tangent: Vec<f64>,
+    /// A column of `P_e (K_e + c1 C_e + c0 M_e)` (m).
     tg: Vec<f64>,
     /// The Jacobian (m x m), and the LU row swaps (m).
     jac: Vec<f64>,
@@ -214,24 +309,21 @@ impl Condensed {
         let m = self.union.dofs.len();
         let local = self.union.local.len();
         let blocks = self.union.blocks[self.union.blocks.len() - 1];
-        let widest = (0..self.union.elements())
-            .map(|e| self.union.coords(e).len())
-            .max()
-            .unwrap_or(0);
         for v in [
             &mut self.z_lin,
             &mut self.ut,
             &mut self.vt,
-            &mut self.z,
-            &mut self.zn,
             &mut self.dz,
             &mut self.r,
             &mut self.rn,
             &mut self.y,
-            &mut self.qd,
-            &mut self.qdd,
+            &mut self.tg,
         ] {
             v.resize(m, 0.0);
+        }
+        for v in [&mut self.z, &mut self.zn, &mut self.qd, &mut self.qdd] {
+            v.resize(m + 1, 0.0);
+            v[m] = 0.0;
         }
         let ev = &mut self.ev;
         for v in [&mut ev.q, &mut ev.qd, &mut ev.qdd, &mut ev.force] {
@@ -243,8 +335,6 @@ impl Condensed {
         ev.dirty.clear();
         ev.dirty.resize(self.union.elements(), true);
         self.p.resize(m * local, 0.0);
-        self.tangent.resize(widest * widest, 0.0);
-        self.tg.resize(widest * m, 0.0);
         self.jac.resize(m * m, 0.0);
         self.swaps.resize(m, 0);
         Ok(())
@@ -283,7 +373,7 @@ impl Condensed {
         if !forces_before && !lin.acted {
             // Nothing acted: the start is the linear prediction, and if no element acts there
             // either, the linear step stands (the residual is exactly zero).
-            self.z.copy_from_slice(&self.z_lin);
+            self.z[..m].copy_from_slice(&self.z_lin);
             if !self.evaluate(false, lin, ctx, elements) {
                 return Ok(());
             }
@@ -292,7 +382,7 @@ impl Condensed {
         } else {
             // Start from the linear prediction plus the last step's forces.
             self.gather_p(lin);
-            self.z.copy_from_slice(&self.z_lin);
+            self.z[..m].copy_from_slice(&self.z_lin);
             for e in 0..self.union.elements() {
                 let c = self.union.coords(e);
                 let col0 = self.union.columns[e];
@@ -306,14 +396,14 @@ impl Condensed {
             self.residual(false);
             if !acts && !lin.acted {
                 // No element acts: the linear step stands if it stays so.
-                self.z.copy_from_slice(&self.z_lin);
+                self.z[..m].copy_from_slice(&self.z_lin);
                 self.evaluate(false, lin, ctx, elements);
                 self.residual(false);
             }
         }
         let mut it = 0;
         let mut residual = norm(&self.r);
-        while residual > 1e-12 + 1e-10 * norm(&self.z) {
+        while residual > 1e-12 + 1e-10 * norm(&self.z[..m]) {
             it += 1;
             if it > NEWTON_MAX_ITER || !residual.is_finite() {
                 return Err(NewtonError::Diverged {
@@ -321,7 +411,7 @@ impl Condensed {
                     residual,
                 });
             }
-            self.jacobian(lin);
+            self.jacobian(lin.c0, lin.c1);
             for (d, r) in self.dz.iter_mut().zip(&self.r) {
                 *d = -r;
             }
@@ -397,12 +487,13 @@ impl Condensed {
             let c = self.union.coords(e);
             for k in c.clone() {
                 let at = self.union.local[k];
-                ev.q[k] = at.map_or(0.0, |u| z[u]);
-                ev.qd[k] = at.map_or(0.0, |u| self.qd[u]);
-                ev.qdd[k] = at.map_or(0.0, |u| self.qdd[u]);
+                ev.q[k] = z[at];
+                ev.qd[k] = self.qd[at];
+                ev.qdd[k] = self.qdd[at];
             }
             let b = self.union.block(e);
-            if ev.dirty[e] {
+            let declared = self.union.declared[e];
+            if ev.dirty[e] && !declared {
                 ev.force[c.clone()].fill(0.0);
                 for v in [&mut ev.stiffness, &mut ev.damping, &mut ev.mass] {
                     v[b.clone()].fill(0.0);
@@ -414,12 +505,22 @@ impl Condensed {
                 qdd: &ev.qdd[c.clone()],
             };
             let mut out = ElementResponse {
-                force: &mut ev.force[c],
+                force: &mut ev.force[c.clone()],
                 stiffness: &mut ev.stiffness[b.clone()],
                 damping: &mut ev.damping[b.clone()],
                 mass: &mut ev.mass[b],
             };
             let acting = el.evaluate(&x, ctx, &mut out);
+            if !acting && ev.dirty[e] && declared {
+                // It left its last forces and tangent in place: only its pattern may hold
+                // nonzeros.
+                ev.force[c].fill(0.0);
+                for &at in &self.union.at[self.union.entries(e)] {
+                    ev.stiffness[at] = 0.0;
+                    ev.damping[at] = 0.0;
+                    ev.mass[at] = 0.0;
+                }
+            }
             ev.dirty[e] = acting;
             acts |= acting;
         }
@@ -451,43 +552,172 @@ impl Condensed {
     }
 
     /// `I + sum_e P_e (K_e + c1 C_e + c0 M_e) G_e` from the last evaluation.
-    fn jacobian(&mut self, lin: &Linear<'_>) {
+    ///
+    /// Column by column over the tangents' possible nonzeros, each product column summed in
+    /// the order of `dense::gemm` (skipping zero entries of the tangent) and added to the
+    /// union's column.
+    fn jacobian(&mut self, c0: f64, c1: f64) {
         let m = self.union.dofs.len();
         let jac = &mut self.jac[..m * m];
         jac.fill(0.0);
         for d in jac.iter_mut().step_by(m + 1) {
             *d = 1.0;
         }
-        for e in 0..self.union.elements() {
-            let c = self.union.coords(e);
-            let ne = c.len();
-            let b = self.union.block(e);
-            let ev = &self.ev;
-            let t = &mut self.tangent[..ne * ne];
-            for (((t, k), cc), mm) in t
-                .iter_mut()
-                .zip(&ev.stiffness[b.clone()])
-                .zip(&ev.damping[b.clone()])
-                .zip(&ev.mass[b])
-            {
-                *t = k + cc * lin.c1 + mm * lin.c0;
+        let ev = &self.ev;
+        let (at, pcol) = (&self.union.at, &self.union.pcol);
+        let tangent = |g: usize| {
+            let i = at[g];
+            ev.stiffness[i] + ev.damping[i] * c1 + ev.mass[i] * c0
+        };
+        for jc in &self.union.jac_columns {
+            let col = &mut self.jac[jc.target * m..(jc.target + 1) * m];
+            if jc.terms.len() == 1 {
+                // One term: the sum is the product itself (the Jacobian's entries are never
+                // a negative zero, so adding a zero of either sign leaves them as they are).
+                let g = jc.terms.start;
+                let t = tangent(g);
+                if t != 0.0 {
+                    for (j, p) in col.iter_mut().zip(&self.p[pcol[g]..pcol[g] + m]) {
+                        *j += p * t;
+                    }
+                }
+                continue;
             }
-            let pe = &self.p[c.start * m..c.end * m];
-            // P_e T_e G_e as (P_e T_e) G_e, over T_e's nonzeros only (the unbalances' tangent
-            // is mostly zero: `gemm` skips zeros); the product's columns go straight to the
-            // union's.
-            let pt = &mut self.tg[..ne * m];
-            gemm(pt, pe, m, ne, t);
-            for (j, k) in c.clone().enumerate() {
-                if let Some(u) = self.union.local[k] {
-                    for (jac, p) in self.jac[u * m..(u + 1) * m]
-                        .iter_mut()
-                        .zip(&pt[j * m..(j + 1) * m])
-                    {
-                        *jac += p;
+            let y = &mut self.tg[..m];
+            y.fill(0.0);
+            for g in jc.terms.clone() {
+                let t = tangent(g);
+                if t != 0.0 {
+                    for (y, p) in y.iter_mut().zip(&self.p[pcol[g]..pcol[g] + m]) {
+                        *y += p * t;
                     }
                 }
             }
+            for (j, y) in col.iter_mut().zip(y.iter()) {
+                *j += y;
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::dense::gemm;
+    use super::*;
+
+    /// An element with given DOFs, load columns from `first`, and tangent pattern.
+    struct Shape {
+        dofs: Vec<Option<usize>>,
+        first: usize,
+        pattern: Option<Vec<usize>>,
+    }
+
+    impl NonlinearElement for Shape {
+        fn dofs(&self) -> &[Option<usize>] {
+            &self.dofs
+        }
+        fn load_columns(&self) -> Range<usize> {
+            self.first..self.first + self.dofs.len()
+        }
+        fn tangent_pattern(&self) -> Option<&[usize]> {
+            self.pattern.as_deref()
+        }
+        fn evaluate(
+            &mut self,
+            _: &LocalMotion<'_>,
+            _: &ElementContext,
+            _: &mut ElementResponse<'_>,
+        ) -> bool {
+            false
+        }
+    }
+
+    /// The Jacobian as it is defined: each element's dense `T_e = K_e + c1 C_e + c0 M_e`,
+    /// `P_e T_e` by `dense::gemm` (skipping T's zeros), its columns added to the union's.
+    fn reference(c: &Condensed, c0: f64, c1: f64) -> Vec<f64> {
+        let u = &c.union;
+        let m = u.dofs.len();
+        let mut jac = vec![0.0; m * m];
+        for d in jac.iter_mut().step_by(m + 1) {
+            *d = 1.0;
+        }
+        for e in 0..u.elements() {
+            let (cr, b) = (u.coords(e), u.block(e));
+            let ne = cr.len();
+            let t: Vec<f64> = b
+                .map(|i| c.ev.stiffness[i] + c.ev.damping[i] * c1 + c.ev.mass[i] * c0)
+                .collect();
+            let mut pt = vec![0.0; ne * m];
+            gemm(&mut pt, &c.p[cr.start * m..cr.end * m], m, ne, &t);
+            for (j, k) in cr.enumerate() {
+                if u.local[k] < m {
+                    let col = &mut jac[u.local[k] * m..(u.local[k] + 1) * m];
+                    for (x, p) in col.iter_mut().zip(&pt[j * m..(j + 1) * m]) {
+                        *x += p;
+                    }
+                }
+            }
+        }
+        jac
+    }
+
+    /// The Jacobian over the declared patterns equals the dense definition bit for bit, for
+    /// elements sharing DOFs, with constrained coordinates, zeros in the pattern and an
+    /// element without a pattern.
+    #[test]
+    fn jacobian_over_patterns_matches_the_dense_product() {
+        let mut state = 0x2545_f491_4f6c_dd1d_u64;
+        let mut next = move || {
+            state ^= state >> 12;
+            state ^= state << 25;
+            state ^= state >> 27;
+            let x = state.wrapping_mul(0x2545_f491_4f6c_dd1d);
+            (x >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        let elements = [
+            Shape {
+                dofs: vec![Some(3), Some(7), None, Some(1), Some(0)],
+                first: 0,
+                pattern: Some(vec![0, 2, 3, 7, 8, 11, 12, 13, 19, 24]),
+            },
+            Shape {
+                dofs: vec![Some(7), Some(2), Some(3), None, Some(9), Some(5)],
+                first: 5,
+                pattern: Some(vec![1, 6, 8, 14, 15, 20, 21, 33, 35]),
+            },
+            Shape {
+                dofs: vec![Some(4), Some(9), Some(8)],
+                first: 11,
+                pattern: None,
+            },
+        ];
+        let set: Vec<&dyn NonlinearElement> = elements
+            .iter()
+            .map(|e| e as &dyn NonlinearElement)
+            .collect();
+        let mut c = Condensed::new(&set, 12, 14).unwrap();
+        for _ in 0..20 {
+            for v in &mut c.p {
+                *v = next() * 10f64.powf(3.0 * next());
+            }
+            for (e, el) in elements.iter().enumerate() {
+                let b = c.union.block(e);
+                let entries: Vec<usize> = match &el.pattern {
+                    Some(p) => p.iter().map(|&i| b.start + i).collect(),
+                    None => b.collect(),
+                };
+                for i in entries {
+                    for v in [&mut c.ev.stiffness, &mut c.ev.damping, &mut c.ev.mass] {
+                        let x = next();
+                        v[i] = if x > 0.6 { 0.0 } else { x * 1e4 };
+                    }
+                }
+            }
+            let (c0, c1) = (4.0e8 * (1.5 + next()), 2.0e4 * (1.5 + next()));
+            c.jacobian(c0, c1);
+            let m = c.union.dofs.len();
+            let bits = |x: &[f64]| x.iter().map(|v| (v + 0.0).to_bits()).collect::<Vec<_>>();
+            assert_eq!(bits(&c.jac[..m * m]), bits(&reference(&c, c0, c1)));
         }
     }
 }
