@@ -221,9 +221,26 @@ impl RubElement {
     }
 }
 
+/// Every entry of a 5 x 5 tangent, in column-major order.
+const ALL_ENTRIES: [usize; 25] = {
+    let mut all = [0; 25];
+    let mut i = 0;
+    while i < 25 {
+        all[i] = i;
+        i += 1;
+    }
+    all
+};
+
 impl NonlinearElement for RubElement {
     fn dofs(&self) -> &[Option<usize>] {
         &self.at.dofs
+    }
+
+    /// In contact it writes all five forces and the whole stiffness and damping (the mass
+    /// tangent stays zero).
+    fn tangent_pattern(&self) -> Option<&[usize]> {
+        Some(&ALL_ENTRIES)
     }
 
     fn load_columns(&self) -> Range<usize> {
@@ -238,8 +255,8 @@ impl NonlinearElement for RubElement {
     ) -> bool {
         let local = |v: &[f64]| Vec5::from_fn(|j, _| v.get(j).copied().unwrap_or(0.0));
         let spin = ctx.omega.get(self.at.spool).copied().unwrap_or(0.0);
-        let g = self.law.evaluate(&local(x.q), &local(x.qd), spin);
-        self.last = g;
+        self.last = self.law.evaluate(&local(x.q), &local(x.qd), spin);
+        let g = &self.last;
         if !g.in_contact {
             return false;
         }
