@@ -190,10 +190,23 @@ fn lu_sized(a: &mut [f64], n: usize, swaps: &mut [usize]) {
                 c.swap(k, piv);
             }
             let u = c[k];
-            for (x, li) in c[k + 1..].iter_mut().zip(l) {
-                *x += -u * li;
-            }
+            update(&mut c[k + 1..], l, -u);
         }
+    }
+}
+
+/// `x_i += f l_i`, in pairs of rows (which the compiler turns into vector operations; each
+/// entry gets the same single multiplication and addition).
+#[inline(always)]
+fn update(x: &mut [f64], l: &[f64], f: f64) {
+    let mut xs = x.chunks_exact_mut(2);
+    let mut ls = l.chunks_exact(2);
+    for (x, l) in (&mut xs).zip(&mut ls) {
+        x[0] += f * l[0];
+        x[1] += f * l[1];
+    }
+    for (x, l) in xs.into_remainder().iter_mut().zip(ls.remainder()) {
+        *x += f * l;
     }
 }
 
