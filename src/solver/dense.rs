@@ -80,18 +80,30 @@ fn gemv_sized(y: &mut [f64], a: &[f64], x: &[f64], rows: usize, cols: usize) {
     }
 }
 
+/// `y_i += x_i t` for the rows of y (x at least as long).
+#[inline]
+pub fn add_scaled(y: &mut [f64], x: &[f64], t: f64) {
+    let rows = y.len();
+    sized!(rows, |r| add_scaled_sized(y, x, t, r))
+}
+
+#[inline(always)]
+fn add_scaled_sized(y: &mut [f64], x: &[f64], t: f64, rows: usize) {
+    let (y, x) = (&mut y[..rows], &x[..rows]);
+    for i in 0..rows {
+        y[i] += x[i] * t;
+    }
+}
+
 /// `C = A B` for A with `rows` rows and `inner` columns, B with `inner` rows; all column-major,
 /// C and B with as many columns as `c.len() / rows`. Column by column in the order of `gemv`,
 /// skipping B's zero entries (a skipped term adds a signed zero: the sums are the same but for
 /// the sign of a zero), so that a mostly-zero B (an element's block-sparse tangent) costs only
-/// its nonzeros. The iteration forms its products over the elements' tangent patterns in this
-/// order; this is the reference its tests compare with.
-#[cfg(test)]
+/// its nonzeros. The iteration forms its products over sparse tangent patterns in this order.
 pub fn gemm(c: &mut [f64], a: &[f64], rows: usize, inner: usize, b: &[f64]) {
     sized!(rows, |r| gemm_sized(c, a, r, inner, b))
 }
 
-#[cfg(test)]
 #[inline(always)]
 fn gemm_sized(c: &mut [f64], a: &[f64], rows: usize, inner: usize, b: &[f64]) {
     if rows == 0 {

@@ -21,7 +21,7 @@
 
 use std::ops::Range;
 
-use super::dense::{gemv, lu_in_place, lu_solve, norm};
+use super::dense::{add_scaled, gemm, gemv, lu_in_place, lu_solve, norm};
 use super::element::{ElementContext, ElementResponse, LocalMotion, NonlinearElement};
 use super::factor::LinearPart;
 
@@ -79,6 +79,10 @@ struct Union {
     /// The Jacobian columns the entries feed: an element's free coordinates with entries,
     /// element by element, each element's in order.
     jac_columns: Vec<JacColumn>,
+    /// Start of each element's in `jac_columns` (one entry more than elements), and whether
+    /// its tangent may be dense (none listed: its product is formed whole).
+    jac_starts: Vec<usize>,
+    dense: Vec<bool>,
 }
 
 impl Union {
@@ -127,6 +131,8 @@ impl Union {
         self.pcol.clear();
         self.entries.clear();
         self.jac_columns.clear();
+        self.jac_starts.clear();
+        self.dense.clear();
         self.starts.push(0);
         self.blocks.push(0);
         self.pattern_starts.push(0);
@@ -169,6 +175,7 @@ impl Union {
             *s = (*s).min(m);
         }
         self.entries.push(0);
+        self.jac_starts.push(0);
         for e in 0..self.elements() {
             let (c, b) = (self.coords(e), self.block(e));
             let ne = c.len();
@@ -200,6 +207,12 @@ impl Union {
                 }
             }
             self.entries.push(self.at.len());
+            let dense = self.at.len() - first == ne * ne;
+            if dense {
+                self.jac_columns.truncate(self.jac_starts[e]);
+            }
+            self.jac_starts.push(self.jac_columns.len());
+            self.dense.push(dense);
         }
         Ok(())
     }
@@ -272,7 +285,8 @@ pub(super) struct Condensed {
     qdd: Vec<f64>,
     /// `P_e` side by side: m x (total coordinates), column-major.
     p: Vec<f64>,
-    /// A column of `P_e (K_e + c1 C_e + c0 M_e)` (m).
+    /// One element's `K + c1 C + c0 M` (n_e x n_e), and `P_e` times it (m x n_e).
+    tangent: Vec<f64>,
     tg: Vec<f64>,
     /// The Jacobian (m x m), and the LU row swaps (m).
     jac: Vec<f64>,
@@ -317,10 +331,15 @@ impl Condensed {
             &mut self.r,
             &mut self.rn,
             &mut self.y,
-            &mut self.tg,
         ] {
             v.resize(m, 0.0);
         }
+        let widest = (0..self.union.elements())
+            .map(|e| self.union.coords(e).len())
+            .max()
+            .unwrap_or(0);
+        self.tangent.resize(widest * widest, 0.0);
+        self.tg.resize(widest.max(1) * m, 0.0);
         for v in [&mut self.z, &mut self.zn, &mut self.qd, &mut self.qdd] {
             v.resize(m + 1, 0.0);
             v[m] = 0.0;
@@ -563,13 +582,60 @@ impl Condensed {
         for d in jac.iter_mut().step_by(m + 1) {
             *d = 1.0;
         }
+        for e in 0..self.union.elements() {
+            let (js, je) = (self.union.jac_starts[e], self.union.jac_starts[e + 1]);
+            if self.union.dense[e] {
+                self.dense_product(e, c0, c1);
+            } else {
+                self.sparse_product(js..je, c0, c1);
+            }
+        }
+    }
+
+    /// Add element e's `P_e T_e G_e` to the Jacobian, T_e formed whole and `P_e T_e` by
+    /// `dense::gemm`.
+    fn dense_product(&mut self, e: usize, c0: f64, c1: f64) {
+        let m = self.union.dofs.len();
+        let c = self.union.coords(e);
+        let ne = c.len();
+        let b = self.union.block(e);
+        let ev = &self.ev;
+        let t = &mut self.tangent[..ne * ne];
+        for (((t, k), cc), mm) in t
+            .iter_mut()
+            .zip(&ev.stiffness[b.clone()])
+            .zip(&ev.damping[b.clone()])
+            .zip(&ev.mass[b])
+        {
+            *t = k + cc * c1 + mm * c0;
+        }
+        let pe = &self.p[c.start * m..c.end * m];
+        let pt = &mut self.tg[..ne * m];
+        gemm(pt, pe, m, ne, t);
+        for (j, k) in c.enumerate() {
+            let u = self.union.local[k];
+            if u < m {
+                for (jac, p) in self.jac[u * m..(u + 1) * m]
+                    .iter_mut()
+                    .zip(&pt[j * m..(j + 1) * m])
+                {
+                    *jac += p;
+                }
+            }
+        }
+    }
+
+    /// Add the Jacobian columns `columns` of [`Union::jac_columns`] (one element's), over its
+    /// tangent pattern.
+    fn sparse_product(&mut self, columns: Range<usize>, c0: f64, c1: f64) {
+        let m = self.union.dofs.len();
         let ev = &self.ev;
         let (at, pcol) = (&self.union.at, &self.union.pcol);
         let tangent = |g: usize| {
             let i = at[g];
             ev.stiffness[i] + ev.damping[i] * c1 + ev.mass[i] * c0
         };
-        for jc in &self.union.jac_columns {
+        for jc in &self.union.jac_columns[columns] {
             let col = &mut self.jac[jc.target * m..(jc.target + 1) * m];
             if jc.terms.len() == 1 {
                 // One term: the sum is the product itself (the Jacobian's entries are never
@@ -577,9 +643,7 @@ impl Condensed {
                 let g = jc.terms.start;
                 let t = tangent(g);
                 if t != 0.0 {
-                    for (j, p) in col.iter_mut().zip(&self.p[pcol[g]..pcol[g] + m]) {
-                        *j += p * t;
-                    }
+                    add_scaled(col, &self.p[pcol[g]..], t);
                 }
                 continue;
             }
@@ -588,9 +652,7 @@ impl Condensed {
             for g in jc.terms.clone() {
                 let t = tangent(g);
                 if t != 0.0 {
-                    for (y, p) in y.iter_mut().zip(&self.p[pcol[g]..pcol[g] + m]) {
-                        *y += p * t;
-                    }
+                    add_scaled(y, &self.p[pcol[g]..], t);
                 }
             }
             for (j, y) in col.iter_mut().zip(y.iter()) {
@@ -602,7 +664,6 @@ impl Condensed {
 
 #[cfg(test)]
 mod tests {
-    use super::super::dense::gemm;
     use super::*;
 
     /// An element with given DOFs, load columns from `first`, and tangent pattern.
