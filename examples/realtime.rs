@@ -135,8 +135,7 @@ fn main() -> Result<(), Box<dyn Error>> {
         }
     }
     let step = cases[0].sim.config().step;
-    // The same sub-step count as `Simulation::advance`.
-    let nsub = ((COMM_STEP / step) - 1e-9).ceil().max(1.0) as usize;
+    let nsub = cases[0].sim.substeps(COMM_STEP)?;
     let comm_points = ((seconds / COMM_STEP).round() as usize).max(1);
     let simulated = comm_points as f64 * COMM_STEP;
     let internal_steps = comm_points * nsub;

@@ -367,7 +367,7 @@ impl Simulation {
 
     /// The number of internal steps for a communication step `h_comm`, `ceil(h_comm / step)`;
     /// an error below [`MIN_STEP`] or beyond [`MAX_SUBSTEPS`].
-    fn substeps(&self, h_comm: f64) -> Result<usize, SimError> {
+    pub fn substeps(&self, h_comm: f64) -> Result<usize, SimError> {
         if h_comm < MIN_STEP {
             return Err(SimError::StepTooShort { h_comm });
         }
