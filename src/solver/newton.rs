@@ -665,6 +665,7 @@ impl Condensed {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::solver::tests::rng;
 
     /// An element with given DOFs, load columns from `first`, and tangent pattern.
     struct Shape {
@@ -728,13 +729,7 @@ mod tests {
     #[test]
     fn jacobian_over_patterns_matches_the_dense_product() {
         let mut state = 0x2545_f491_4f6c_dd1d_u64;
-        let mut next = move || {
-            state ^= state >> 12;
-            state ^= state << 25;
-            state ^= state >> 27;
-            let x = state.wrapping_mul(0x2545_f491_4f6c_dd1d);
-            (x >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-        };
+        let mut next = move || rng(&mut state);
         let elements = [
             Shape {
                 dofs: vec![Some(3), Some(7), None, Some(1), Some(0)],
