@@ -3,7 +3,8 @@
 
     engine.ssp
       SystemStructure.ssd         components, connectors (with units), connections, units,
-                                  default experiment
+                                  default experiment, and OMSimulator's annotation of the
+                                  system's fixed-step master (communication step 1 ms)
       resources/DualRotorCasing.fmu   the rotor-casing FMU (scripts/build-fmu)
       resources/SpoolDynamics.fmu     the spool dynamics, built here from spool_dynamics.py
                                       with pythonfmu
@@ -32,7 +33,8 @@ ROTOR_FMU = os.path.join(TARGET, "fmu", "DualRotorCasing.fmu")
 
 NS = {"ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
       "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon",
-      "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues"}
+      "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues",
+      "oms": "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd"}
 for _p, _u in NS.items():
     ET.register_namespace(_p, _u)
 
@@ -66,6 +68,11 @@ ROTOR_TABLE2 = {"rub.enabled": True, "rub.stiffness": 8e6, "rub.friction": 0.3,
 # (The unbalances, 156e-6 kg m on each disc in Table 2, are inputs of the rotor FMU, not
 # parameters; unconnected, they stay at their start values, which are Table 2's.)
 STOP_TIME = 20.0
+# The communication step of the co-simulation (run_engine.py's default --step). OMSimulator
+# reads it, with the tolerances of its fixed-step master, from a vendor annotation of the
+# system; without one it cannot tell that the system is a co-simulation and refuses to add it.
+COMM_STEP = 1e-3
+OMS_TOLERANCE = 1e-4
 # In initialisation order: the spools' initial speeds (their steady state) set the rotor's.
 COMPONENTS = {"spools": "resources/SpoolDynamics.fmu", "rotor": "resources/DualRotorCasing.fmu"}
 PARAMETER_SETS = {"rotor": "resources/rotor-table2.ssv", "spools": "resources/spools-runup.ssv"}
@@ -151,9 +158,23 @@ def system_description(md):
     for (sc, sn), (ec, en) in CONNECTIONS:
         ET.SubElement(conns, q("ssd", "Connection"), startElement=sc, startConnector=sn,
                       endElement=ec, endConnector=en)
+    simulation_information(system)
     add_units(root, "ssd", used)
     ET.SubElement(root, q("ssd", "DefaultExperiment"), startTime="0.0", stopTime=repr(STOP_TIME))
     return root
+
+
+def simulation_information(system):
+    """OMSimulator's annotation of a co-simulated system (SSP 1.0 allows vendor annotations in
+    ssc:Annotation, named by their type): its fixed-step master with the communication step and
+    tolerances. Other tools ignore it."""
+    notes = ET.SubElement(system, q("ssd", "Annotations"))
+    note = ET.SubElement(notes, q("ssc", "Annotation"), type="org.openmodelica")
+    info = ET.SubElement(ET.SubElement(note, q("oms", "Annotations")),
+                         q("oms", "SimulationInformation"))
+    ET.SubElement(info, q("oms", "FixedStepMaster"), description="oms-ma",
+                  stepSize=repr(COMM_STEP), absoluteTolerance=repr(OMS_TOLERANCE),
+                  relativeTolerance=repr(OMS_TOLERANCE))
 
 
 def write(tree_root, path):

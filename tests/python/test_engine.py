@@ -107,6 +107,21 @@ def test_ssp_follows_the_standards_rules(package):
     assert float(de.get("startTime")) < float(de.get("stopTime"))
 
 
+def test_ssd_tells_omsimulator_the_system_is_a_fixed_step_co_simulation(package):
+    """OMSimulator adds a system only with its vendor annotation of the master: a fixed-step
+    master whose step is the communication step the project's master takes by default."""
+    d, _ = package
+    system = ET.parse(d / "SystemStructure.ssd").getroot().find("ssd:System", NS)
+    notes = system.findall("ssd:Annotations/ssc:Annotation", NS)
+    assert [n.get("type") for n in notes] == ["org.openmodelica"]
+    masters = notes[0].findall("oms:Annotations/oms:SimulationInformation/oms:FixedStepMaster", NS)
+    assert len(masters) == 1
+    m = masters[0].attrib
+    assert m["description"] == "oms-ma"
+    assert float(m["stepSize"]) == 1e-3 == run_engine.simulate.__defaults__[1]
+    assert float(m["absoluteTolerance"]) > 0 and float(m["relativeTolerance"]) > 0
+
+
 # A short run-up through the rub at the LP line's first forward resonance (point B, 2374 rev/min
 # on the default geometry): from 2350 rev/min steady, the throttle ramps in 1 s to the steady
 # state of 2550 rev/min; with the spools' 2.8 s time constant the LP spool reaches about 2420
