@@ -203,6 +203,18 @@ impl Instance {
         if t1 == from {
             return Err(CallError::BelowResolution { h, t: from }.into());
         }
+        if sim.is_short(h) && self.logger.enabled(Fmi2Status::Ok, "logEvents") {
+            self.logger.log(
+                Fmi2Status::Ok,
+                "logEvents",
+                &format!(
+                    "a communication step of {h:e} s is shorter than {:e} of `solver.step`: \
+                     time moves on to {} s with the state held, not integrated",
+                    sim::SHORT_STEP_FRACTION,
+                    sim::time(t1)
+                ),
+            );
+        }
         let was_in_contact = sim.rub_state().in_contact;
         match sim.advance(h) {
             Ok(()) => {
@@ -222,7 +234,7 @@ impl Instance {
                 Ok(())
             }
             // Refused before anything changed: the call is an error, not a discarded step.
-            Err(e @ (SimError::StepTooShort { .. } | SimError::TooManySubsteps { .. })) => {
+            Err(e @ SimError::TooManySubsteps { .. }) => {
                 Err(Failure::Sim(e))
             }
             Err(error) => Err(Failure::Refused(Box::new(Refused {

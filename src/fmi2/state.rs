@@ -24,9 +24,10 @@ use crate::vars::params::Values;
 use crate::vars::{GUID, MODEL_IDENTIFIER, Value};
 
 const MAGIC: &[u8; 8] = b"DRCSTATE";
-/// 3: the simulation's snapshot ends with its cached factorisations' keys (version 2 did not
-/// have them; version 1 held every value and the simulation's copy).
-const VERSION: u32 = 3;
+/// 4: the simulation's snapshot holds the rub pair's state (version 3 re-evaluated it on
+/// restore); 3: it ends with its cached factorisations' keys (version 2 did not have them;
+/// version 1 held every value and the simulation's copy).
+const VERSION: u32 = 4;
 /// Upper bound on any count in the bytes, against absurd allocations from garbage.
 const MAX_COUNT: u32 = 1 << 20;
 

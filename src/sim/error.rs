@@ -4,7 +4,6 @@
 use std::fmt;
 
 use super::config::MAX_SUBSTEPS;
-use super::limits::MIN_STEP;
 use crate::contact::{PENETRATION_LIMIT_FACTOR, PENETRATION_LIMIT_FLOOR, RubLaw};
 use crate::model::{Dof, Model, ModelError, Reduction, Structure};
 use crate::solver::{FactorError, StepError};
@@ -41,10 +40,6 @@ pub enum SimError {
     TooManySubsteps {
         h_comm: f64,
         step: f64,
-    },
-    /// A communication step shorter than [`MIN_STEP`].
-    StepTooShort {
-        h_comm: f64,
     },
     /// The effective matrix could not be factorised (`S^-1 B` not finite).
     Singular {
@@ -117,11 +112,6 @@ impl fmt::Display for SimError {
                  `solver.step` = {step:e} s, more than {MAX_SUBSTEPS:e}: use shorter \
                  communication steps",
                 h_comm / step
-            ),
-            SimError::StepTooShort { h_comm } => write!(
-                f,
-                "a communication step of {h_comm:e} s is shorter than {MIN_STEP:e} s, the \
-                 shortest step the integrator takes: merge it into the next step"
             ),
             SimError::Singular { h } => {
                 write!(

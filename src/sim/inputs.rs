@@ -5,6 +5,10 @@
 //! so each input is a ramp `x(t) = x_s + r (t - t_s)` from the time `t_s` it was set, with rate
 //! r (zero for a held value). A set value or rate re-bases its ramp at the current time; the
 //! speeds share one setting time, so setting one spool's speed re-bases the other's ramp too.
+//! A set that leaves its input's ramp as it is (the held value again, with no rate; the same
+//! rate again) changes nothing at all: no re-basing, and no restart of the loads
+//! ([`super::restart`]), so that a host setting unchanged inputs before every step gets, bit
+//! for bit, the trajectory of one that set them once.
 //! An unbalance never ramps below zero, and a changing unbalance is treated quasi-statically
 //! (no d(U)/dt terms in the forcing).
 
@@ -44,6 +48,23 @@ impl InputValues {
 pub struct RubSettings {
     pub enabled: bool,
     pub law: RubLaw,
+}
+
+/// Whether two rub settings are the same, bit for bit.
+pub(super) fn same_rub(a: &RubSettings, b: &RubSettings) -> bool {
+    let numbers = |r: &RubSettings| {
+        let l = &r.law;
+        [
+            l.stiffness,
+            l.friction,
+            l.clearance,
+            l.offset[0],
+            l.offset[1],
+            l.disc_radius,
+            l.regularisation,
+        ]
+    };
+    a.enabled == b.enabled && numbers(a).iter().zip(numbers(b)).all(|(x, y)| same(*x, y))
 }
 
 /// The held inputs as ramps: values at their setting times, and rates.
@@ -132,43 +153,64 @@ impl Inputs {
         }
     }
 
-    /// Hold a spool's speed at `value` from time t on (the other spool's ramp re-based at t).
-    pub fn set_speed(&mut self, t: f64, spool: Structure, value: f64) -> Result<(), SimError> {
+    /// Hold a spool's speed at `value` from time t on (the other spool's ramp re-based at t);
+    /// `false` if it is already held at exactly that value (then nothing changes).
+    pub fn set_speed(&mut self, t: f64, spool: Structure, value: f64) -> Result<bool, SimError> {
         let r = spool_index(spool, value)?;
         check_speed(SPEED_NAMES[r], value)?;
+        if same(self.speed_rate[r], 0.0) && same(self.speed[r], value) {
+            return Ok(false);
+        }
         self.rebase_speeds(t);
         self.speed[r] = value;
         self.speed_rate[r] = 0.0;
-        Ok(())
+        Ok(true)
     }
 
-    /// Let a spool's speed change at `rate` from its value at time t on.
-    pub fn set_speed_rate(&mut self, t: f64, spool: Structure, rate: f64) -> Result<(), SimError> {
+    /// Let a spool's speed change at `rate` from its value at time t on; `false` if it already
+    /// changes at exactly that rate (then nothing changes, the ramp is not re-based).
+    pub fn set_speed_rate(
+        &mut self,
+        t: f64,
+        spool: Structure,
+        rate: f64,
+    ) -> Result<bool, SimError> {
         let r = spool_index(spool, rate)?;
         check_rate(SPEED_RATE_NAMES[r], rate)?;
+        if same(self.speed_rate[r], rate) {
+            return Ok(false);
+        }
         self.rebase_speeds(t);
         self.speed_rate[r] = rate;
-        Ok(())
+        Ok(true)
     }
 
-    /// Hold disc k's unbalance at `value` from time t on.
-    pub fn set_unbalance(&mut self, t: f64, k: usize, value: f64) -> Result<(), SimError> {
+    /// Hold disc k's unbalance at `value` from time t on; `false` if it is already held at
+    /// exactly that value (then nothing changes).
+    pub fn set_unbalance(&mut self, t: f64, k: usize, value: f64) -> Result<bool, SimError> {
         self.check_disc(k, value)?;
         check_unbalance(k, value)?;
+        if same(self.unbalance_rate[k], 0.0) && same(self.unbalance[k], value) {
+            return Ok(false);
+        }
         self.unbalance[k] = value;
         self.unbalance_rate[k] = 0.0;
         self.unbalance_t_set[k] = t;
-        Ok(())
+        Ok(true)
     }
 
-    /// Let disc k's unbalance change at `rate` from its value at time t on.
-    pub fn set_unbalance_rate(&mut self, t: f64, k: usize, rate: f64) -> Result<(), SimError> {
+    /// Let disc k's unbalance change at `rate` from its value at time t on; `false` if it
+    /// already changes at exactly that rate (then nothing changes, the ramp is not re-based).
+    pub fn set_unbalance_rate(&mut self, t: f64, k: usize, rate: f64) -> Result<bool, SimError> {
         self.check_disc(k, rate)?;
         check_rate(&unbalance_rate_name(k), rate)?;
+        if same(self.unbalance_rate[k], rate) {
+            return Ok(false);
+        }
         self.unbalance[k] = self.unbalance_at(k, t);
         self.unbalance_rate[k] = rate;
         self.unbalance_t_set[k] = t;
-        Ok(())
+        Ok(true)
     }
 
     fn rebase_speeds(&mut self, t: f64) {
@@ -189,6 +231,11 @@ impl Inputs {
             })
         }
     }
+}
+
+/// The same number, bit for bit (0 and -0 differ: they can round differently).
+fn same(a: f64, b: f64) -> bool {
+    a.to_bits() == b.to_bits()
 }
 
 /// Names of the speed inputs and their rates, `[LP, HP]`, for messages.

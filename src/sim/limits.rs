@@ -10,9 +10,14 @@ pub const MAX_SPEED: f64 = 1e4;
 /// contact oscillates far faster than any internal step resolves.
 pub const MAX_RUB_STIFFNESS: f64 = 1e10;
 
-/// Shortest communication step (s): below it `1 / (beta h^2)` loses all precision and soon
-/// overflows.
-pub const MIN_STEP: f64 = 1e-12;
+/// A communication step shorter than this fraction of `solver.step` is too short to integrate
+/// (1e-8 s at the default step): time, the input ramps and the spool angles advance over it,
+/// and the mechanical state is held. Integrating it would divide the rounding of the
+/// displacements (`eps |u|`) by `beta h^2`, an acceleration error of `4 eps / (omega h)^2`
+/// relative (1e-4 at the Table 2 whirl, 51.7 Hz, and h = 1e-8 s), while holding the state
+/// leaves a motion of `omega H` undone (3e-6 relative there), as large as one internal
+/// step's own phase error `(omega h)^3 / 12` at the default step.
+pub const SHORT_STEP_FRACTION: f64 = 1e-4;
 
 /// The default internal step of the integrator and the default experiment's communication
 /// step (s), from the convergence study (`scripts/convergence.py`).

@@ -10,7 +10,8 @@
 //! The simulation is the one owner of time, the inputs and the rub settings. When an input or
 //! a rub setting is set, the loads, contact forces and accelerations restart at the current
 //! time from `M a = B p - D v - K u` before the next step (inputs are held from the
-//! communication point on, so forces and accelerations jump there).
+//! communication point on, so forces and accelerations jump there). A set that changes
+//! nothing (the same value again) restarts nothing.
 //!
 //! Files: `config` (what is fixed at the build), `inputs` (inputs and rub settings, their
 //! ranges and ramps), `loads` (the load columns B and the unbalance loads), `restart` (loads
@@ -44,7 +45,7 @@ use crate::solver::{
 };
 use crate::unbalance::UnbalanceElement;
 use error::step_error;
-use inputs::{Inputs, SPEED_NAMES, check_rub_law, check_speed};
+use inputs::{Inputs, SPEED_NAMES, check_rub_law, check_speed, same_rub};
 use loads::{RubDofs, rotor_index};
 use reduced::{Dofs, Motion, Need, Recovery, with_motion};
 use state::State;
@@ -56,7 +57,7 @@ pub use config::{
 };
 pub use error::{SimError, time};
 pub use inputs::{InputValues, RubSettings};
-pub use limits::{MAX_RUB_STIFFNESS, MAX_SPEED, MIN_STEP};
+pub use limits::{MAX_RUB_STIFFNESS, MAX_SPEED, SHORT_STEP_FRACTION};
 
 /// Numbers after the state proper in a snapshot: the two cached factorisations' step sizes and
 /// speeds, and the slot refactorised next.
@@ -351,11 +352,23 @@ impl Simulation {
     }
 
     /// Advance from [`Self::time`] by `h_comm`, in `ceil(h_comm / step)` equal sub-steps (the
-    /// count is computed here, once); a step too short or needing too many sub-steps is refused
-    /// before anything changes. On failure the state stays at the last completed sub-step and
-    /// the error says why; [`Self::time`] is then the last successful time.
+    /// count is computed here, once); a step needing too many sub-steps is refused before
+    /// anything changes, and so is one that is not a finite number > 0. A step too short to integrate ([`Self::is_short`]) only moves time,
+    /// the spool angles and speeds on to `tc + h_comm`. On failure the state stays at the last
+    /// completed sub-step and the error says why; [`Self::time`] is then the last successful
+    /// time.
     pub fn advance(&mut self, h_comm: f64) -> Result<(), SimError> {
+        if !(h_comm.is_finite() && h_comm > 0.0) {
+            return Err(SimError::Config {
+                name: "communication step".into(),
+                value: h_comm,
+                reason: "must be a finite number > 0 s".into(),
+            });
+        }
         let tc = self.state.t;
+        if self.is_short(h_comm) {
+            return self.pass(tc + h_comm);
+        }
         let nsub = self.substeps(h_comm)?;
         let h = h_comm / nsub as f64;
         for k in 1..=nsub {
@@ -365,12 +378,34 @@ impl Simulation {
         Ok(())
     }
 
-    /// The number of internal steps for a communication step `h_comm`, `ceil(h_comm / step)`;
-    /// an error below [`MIN_STEP`] or beyond [`MAX_SUBSTEPS`].
-    pub fn substeps(&self, h_comm: f64) -> Result<usize, SimError> {
-        if h_comm < MIN_STEP {
-            return Err(SimError::StepTooShort { h_comm });
+    /// Whether a communication step is too short to integrate: shorter than
+    /// [`SHORT_STEP_FRACTION`] of `solver.step` (see there for why).
+    pub fn is_short(&self, h_comm: f64) -> bool {
+        h_comm < SHORT_STEP_FRACTION * self.config.step
+    }
+
+    /// Move on to t1 over a step too short to integrate: the spool angles and speeds follow
+    /// their inputs, the displacements, velocities, accelerations, loads and the rub state are
+    /// held (they change by about `omega (t1 - t)` relative, see [`SHORT_STEP_FRACTION`]).
+    /// Inputs set before it still restart the loads at the next integrated step.
+    fn pass(&mut self, t1: f64) -> Result<(), SimError> {
+        let (omega1, _) = self.inputs.speeds_at(t1);
+        for (name, v) in SPEED_NAMES.into_iter().zip(omega1) {
+            check_speed(name, v)?;
         }
+        let h = t1 - self.state.t;
+        let omega0 = self.state.omega;
+        for r in 0..2 {
+            self.state.phi[r] += 0.5 * h * (omega0[r] + omega1[r]);
+        }
+        self.state.omega = omega1;
+        self.state.t = t1;
+        Ok(())
+    }
+
+    /// The number of internal steps for a communication step `h_comm`, `ceil(h_comm / step)`;
+    /// an error beyond [`MAX_SUBSTEPS`].
+    pub fn substeps(&self, h_comm: f64) -> Result<usize, SimError> {
         let n = ((h_comm / self.config.step) - 1e-9).ceil().max(1.0);
         if n.is_finite() && n <= MAX_SUBSTEPS {
             Ok(n as usize)
@@ -515,31 +550,27 @@ impl Simulation {
     /// Hold a spool's speed (rad/s) at `value` from the current time on (its rate zeroed; the
     /// other spool's ramp is re-based at the current time).
     pub fn set_speed(&mut self, spool: Structure, value: f64) -> Result<(), SimError> {
-        self.inputs.set_speed(self.state.t, spool, value)?;
-        self.inputs_changed = true;
+        self.inputs_changed |= self.inputs.set_speed(self.state.t, spool, value)?;
         Ok(())
     }
 
     /// Let a spool's speed change at `rate` (rad/s^2) from its value at the current time on.
     pub fn set_speed_rate(&mut self, spool: Structure, rate: f64) -> Result<(), SimError> {
-        self.inputs.set_speed_rate(self.state.t, spool, rate)?;
-        self.inputs_changed = true;
+        self.inputs_changed |= self.inputs.set_speed_rate(self.state.t, spool, rate)?;
         Ok(())
     }
 
     /// Hold disc `disc`'s unbalance (kg m) at `value` from the current time on (its rate
     /// zeroed).
     pub fn set_unbalance(&mut self, disc: usize, value: f64) -> Result<(), SimError> {
-        self.inputs.set_unbalance(self.state.t, disc, value)?;
-        self.inputs_changed = true;
+        self.inputs_changed |= self.inputs.set_unbalance(self.state.t, disc, value)?;
         Ok(())
     }
 
     /// Let disc `disc`'s unbalance change at `rate` (kg m/s) from its value at the current
     /// time on.
     pub fn set_unbalance_rate(&mut self, disc: usize, rate: f64) -> Result<(), SimError> {
-        self.inputs.set_unbalance_rate(self.state.t, disc, rate)?;
-        self.inputs_changed = true;
+        self.inputs_changed |= self.inputs.set_unbalance_rate(self.state.t, disc, rate)?;
         Ok(())
     }
 
@@ -549,15 +580,19 @@ impl Simulation {
     }
 
     /// Replace the rub settings from the current time on (loads and accelerations restart
-    /// there, as after a set input). Validated; `enabled` is forced false when the model has
+    /// there, as after a set input; settings equal to the current ones, bit for bit, change
+    /// nothing). Validated; `enabled` is forced false when the model has
     /// no rub pair; the disc radius is the geometry's.
     pub fn set_rub_settings(&mut self, rub: RubSettings) -> Result<(), SimError> {
         check_rub_law(&rub.law, self.rub.law.disc_radius)?;
-        self.rub = RubSettings {
+        let rub = RubSettings {
             enabled: rub.enabled && self.rub_dofs.is_some(),
             law: rub.law,
         };
-        self.inputs_changed = true;
+        if !same_rub(&rub, &self.rub) {
+            self.rub = rub;
+            self.inputs_changed = true;
+        }
         Ok(())
     }
 
@@ -627,8 +662,8 @@ impl Simulation {
     }
 
     /// Everything needed to continue exactly, as numbers ([`snapshot`]): time, spool angles
-    /// and speeds, u, v, a, loads, the inputs with their rates, the rub settings and the
-    /// pending-restart flag; then what the two cached factorisations were made for and the
+    /// and speeds, u, v, a, loads, the inputs with their rates, the rub settings, the
+    /// pending-restart flag and the rub pair's state as the last step left it; then what the two cached factorisations were made for and the
     /// slot refactorised next ([`CACHE_KEYS`] numbers), which decide the effective matrix of
     /// the next steps.
     pub fn snapshot(&self) -> Vec<f64> {
@@ -656,8 +691,7 @@ impl Simulation {
 
     /// Restore [`Self::snapshot`] output after validating it (nothing changes if it is
     /// refused; a factorisation that fails leaves only the cache changed); the cached
-    /// factorisations are made for the saved keys (refactorised where they differ) and the rub
-    /// state is re-evaluated.
+    /// factorisations are made for the saved keys (refactorised where they differ).
     pub fn restore(&mut self, x: &[f64]) -> Result<(), SimError> {
         let dims = (
             self.state.x.u.nrows(),
@@ -712,7 +746,6 @@ impl Simulation {
         self.state = r.state;
         self.inputs = r.inputs;
         self.rub = r.rub;
-        self.state.rub = self.contact_at_state().unwrap_or_default();
         self.inputs_changed = r.pending;
         Ok(())
     }

@@ -5,8 +5,13 @@
 //! numbering), the load amplitudes p (m, the columns of B), the speed inputs
 //! `speed_LP, speed_HP, rate_LP, rate_HP, t_set`, the unbalances, their rates and setting times
 //! (one per disc each), the rub settings `enabled, stiffness, friction, clearance, offset_x,
-//! offset_y, regularisation` and the pending-restart flag (inputs set since the last step).
-//! The rub pair's state is not stored: it is re-evaluated from u and v on restore.
+//! offset_y, regularisation` and the pending-restart flag (inputs set since the last step),
+//! then the rub pair's state as the last step's contact iteration left it ([`RUB`] numbers:
+//! the five forces, the 5 x 5 stiffness and damping, penetration, normal and friction force,
+//! sliding velocity, the contact flag). That state is stored, not re-evaluated from u and v:
+//! the iteration stops within its tolerance of the displacements the step reports, so a
+//! re-evaluation would differ in the last digits (1e-8 relative) from what was read before
+//! the state was saved.
 //!
 //! A restored state is validated: its length, finite numbers, displacements within
 //! [`DIVERGED_DISPLACEMENT`], nothing beyond [`STATE_LIMIT`], speeds, unbalances and rub
@@ -18,17 +23,56 @@ use super::config::{DIVERGED_DISPLACEMENT, STATE_LIMIT};
 use super::error::SimError;
 use super::inputs::{Inputs, RubSettings, check_rub_law, check_speed};
 use super::state::State;
-use crate::contact::{RubLaw, RubState};
+use crate::contact::{Mat5, RubLaw, RubState, Vec5};
 use crate::solver::StepState;
 
 /// Numbers before u, and after p (speed inputs, rub settings and the flag), besides the
 /// `3 * discs` unbalance numbers.
 const HEAD: usize = 5;
-const TAIL: usize = 5 + 8;
+const TAIL: usize = 5 + 8 + RUB;
+/// Numbers of the rub pair's state.
+const RUB: usize = 5 + 25 + 25 + 5;
 
 /// How many numbers a snapshot of n DOFs, m load columns and `discs` discs holds.
 pub(super) fn len(n: usize, m: usize, discs: usize) -> usize {
     HEAD + 3 * n + m + 3 * discs + TAIL
+}
+
+fn rub_numbers(g: &RubState, out: &mut Vec<f64>) {
+    out.extend_from_slice(g.force.as_slice());
+    out.extend_from_slice(g.stiffness.as_slice());
+    out.extend_from_slice(g.damping.as_slice());
+    out.extend([
+        g.penetration,
+        g.normal_force,
+        g.friction_force,
+        g.sliding_velocity,
+        f64::from(u8::from(g.in_contact)),
+    ]);
+}
+
+fn rub_state(x: &[f64]) -> Result<RubState, SimError> {
+    let (force, rest) = x.split_at(5);
+    let (stiffness, rest) = rest.split_at(25);
+    let (damping, rest) = rest.split_at(25);
+    let &[penetration, normal_force, friction_force, sliding_velocity, flag] = rest else {
+        return Err(SimError::BadState("no rub state".into()));
+    };
+    if !(flag == 0.0 || flag == 1.0) {
+        return Err(SimError::BadState(format!(
+            "the rub contact flag {flag:e} is neither 0 nor 1"
+        )));
+    }
+    Ok(RubState {
+        force: Vec5::from_column_slice(force),
+        stiffness: Mat5::from_column_slice(stiffness),
+        damping: Mat5::from_column_slice(damping),
+        penetration,
+        normal_force,
+        friction_force,
+        sliding_velocity,
+        in_contact: flag == 1.0,
+    })
 }
 
 pub(super) fn snapshot(
@@ -66,10 +110,11 @@ pub(super) fn snapshot(
         l.regularisation,
         f64::from(u8::from(pending)),
     ]);
+    rub_numbers(&s.rub, &mut out);
     out
 }
 
-/// A validated snapshot; the rub state is left at rest for the caller to re-evaluate.
+/// A validated snapshot.
 pub(super) struct Restored {
     pub state: State,
     pub inputs: Inputs,
@@ -157,6 +202,7 @@ pub(super) fn restore(
         disc_radius,
         regularisation,
     };
+    let rub = rub_state(take(RUB))?;
     check_rub_law(&law, disc_radius)
         .map_err(|e| SimError::BadState(format!("rub settings out of range: {e}")))?;
     for w in [s0, s1] {
@@ -171,7 +217,7 @@ pub(super) fn restore(
             x: StepState { u, v, a, p },
             phi: [p0, p1],
             omega: [w0, w1],
-            rub: RubState::default(),
+            rub,
         },
         inputs: Inputs {
             speed: [s0, s1],

@@ -298,7 +298,7 @@ fn a_speed_ramp_out_of_range_is_discarded_where_it_leaves_the_range() {
 
 #[test]
 fn communication_steps_beyond_what_the_integrator_takes_are_errors() {
-    let cases: [(f64, f64, &[&str]); 3] = [
+    let cases: [(f64, f64, &[&str]); 2] = [
         (
             0.0,
             1e5,
@@ -306,15 +306,6 @@ fn communication_steps_beyond_what_the_integrator_takes_are_errors() {
                 "1e5 s",
                 "1.000e9 internal steps",
                 "shorter communication steps",
-            ],
-        ),
-        (
-            0.0,
-            1e-13,
-            &[
-                "1e-13 s",
-                "shorter than 1e-12 s",
-                "merge it into the next step",
             ],
         ),
         (1e300, 1e-3, &["1e-3 s", "below the resolution of the time"]),
@@ -334,7 +325,7 @@ fn communication_steps_beyond_what_the_integrator_takes_are_errors() {
         assert!(logged(&log, Fmi2Status::Error, needles), "{log:?}");
         assert_eq!(f.reset(), Fmi2Status::Ok);
         f.init(0.0, None);
-        assert_eq!(f.step(0.0, 1e-12), Fmi2Status::Ok, "the shortest step");
+        assert_eq!(f.step(0.0, 1e-13), Fmi2Status::Ok, "a step too short to integrate");
     }
 }
 

@@ -23,7 +23,6 @@ use dual_rotor_casing::fmi2::fsm::Fsm;
 use dual_rotor_casing::fmi2::harness::{self, Args, Entry, Fmu, W3000, real_outputs, vr};
 use dual_rotor_casing::fmi2::state::{self, Run};
 use dual_rotor_casing::fmi2::*;
-use dual_rotor_casing::sim::MIN_STEP;
 use dual_rotor_casing::vars;
 use dual_rotor_casing::vars::Value;
 use dual_rotor_casing::vars::table::{Causality, LOG_CATEGORIES, Type, Variability};
@@ -732,7 +731,8 @@ impl Runner {
                 };
                 let t1 = t + h;
                 // The special steps above 1 s need more than MAX_SUBSTEPS internal steps.
-                let ok = (MIN_STEP..=1.0).contains(&h)
+                let ok = h > 0.0
+                    && h <= 1.0
                     && (tc - t).abs() <= 1e-9 * t.abs().max(1.0)
                     && t1 != t
                     && m.stop.is_none_or(|s| t1 <= s + 1e-9 * s.abs().max(1.0));
