@@ -234,9 +234,7 @@ impl Instance {
                 Ok(())
             }
             // Refused before anything changed: the call is an error, not a discarded step.
-            Err(e @ SimError::TooManySubsteps { .. }) => {
-                Err(Failure::Sim(e))
-            }
+            Err(e @ SimError::TooManySubsteps { .. }) => Err(Failure::Sim(e)),
             Err(error) => Err(Failure::Refused(Box::new(Refused {
                 from,
                 h,

@@ -353,10 +353,10 @@ impl Simulation {
 
     /// Advance from [`Self::time`] by `h_comm`, in `ceil(h_comm / step)` equal sub-steps (the
     /// count is computed here, once); a step needing too many sub-steps is refused before
-    /// anything changes, and so is one that is not a finite number > 0. A step too short to integrate ([`Self::is_short`]) only moves time,
-    /// the spool angles and speeds on to `tc + h_comm`. On failure the state stays at the last
-    /// completed sub-step and the error says why; [`Self::time`] is then the last successful
-    /// time.
+    /// anything changes, and so is one that is not a finite number > 0. A step too short to
+    /// integrate ([`Self::is_short`]) only moves time, the spool angles and speeds on to
+    /// `tc + h_comm`. On failure the state stays at the last completed sub-step and the error
+    /// says why; [`Self::time`] is then the last successful time.
     pub fn advance(&mut self, h_comm: f64) -> Result<(), SimError> {
         if !(h_comm.is_finite() && h_comm > 0.0) {
             return Err(SimError::Config {
@@ -581,8 +581,8 @@ impl Simulation {
 
     /// Replace the rub settings from the current time on (loads and accelerations restart
     /// there, as after a set input; settings equal to the current ones, bit for bit, change
-    /// nothing). Validated; `enabled` is forced false when the model has
-    /// no rub pair; the disc radius is the geometry's.
+    /// nothing). Validated; `enabled` is forced false when the model has no rub pair; the disc
+    /// radius is the geometry's.
     pub fn set_rub_settings(&mut self, rub: RubSettings) -> Result<(), SimError> {
         check_rub_law(&rub.law, self.rub.law.disc_radius)?;
         let rub = RubSettings {
@@ -663,9 +663,9 @@ impl Simulation {
 
     /// Everything needed to continue exactly, as numbers ([`snapshot`]): time, spool angles
     /// and speeds, u, v, a, loads, the inputs with their rates, the rub settings, the
-    /// pending-restart flag and the rub pair's state as the last step left it; then what the two cached factorisations were made for and the
-    /// slot refactorised next ([`CACHE_KEYS`] numbers), which decide the effective matrix of
-    /// the next steps.
+    /// pending-restart flag and the rub pair's state as the last step left it; then what the
+    /// two cached factorisations were made for and the slot refactorised next ([`CACHE_KEYS`]
+    /// numbers), which decide the effective matrix of the next steps.
     pub fn snapshot(&self) -> Vec<f64> {
         let mut x = snapshot::snapshot(&self.state, &self.inputs, &self.rub, self.inputs_changed);
         let (keys, lru) = self.integrator.cache_keys();

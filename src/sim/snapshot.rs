@@ -55,7 +55,14 @@ fn rub_state(x: &[f64]) -> Result<RubState, SimError> {
     let (force, rest) = x.split_at(5);
     let (stiffness, rest) = rest.split_at(25);
     let (damping, rest) = rest.split_at(25);
-    let &[penetration, normal_force, friction_force, sliding_velocity, flag] = rest else {
+    let &[
+        penetration,
+        normal_force,
+        friction_force,
+        sliding_velocity,
+        flag,
+    ] = rest
+    else {
         return Err(SimError::BadState("no rub state".into()));
     };
     if !(flag == 0.0 || flag == 1.0) {

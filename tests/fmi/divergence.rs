@@ -325,7 +325,11 @@ fn communication_steps_beyond_what_the_integrator_takes_are_errors() {
         assert!(logged(&log, Fmi2Status::Error, needles), "{log:?}");
         assert_eq!(f.reset(), Fmi2Status::Ok);
         f.init(0.0, None);
-        assert_eq!(f.step(0.0, 1e-13), Fmi2Status::Ok, "a step too short to integrate");
+        assert_eq!(
+            f.step(0.0, 1e-13),
+            Fmi2Status::Ok,
+            "a step too short to integrate"
+        );
     }
 }
 

@@ -68,9 +68,10 @@ fn a_last_step_of_9_4e_14_s_after_summed_steps_lands_on_the_stop_time() {
 #[test]
 fn the_run_continues_after_a_step_too_short_to_integrate() {
     // From the state OMSimulator's last step starts in, 20 steps of 1e-4 s after the 9.4e-14 s
-    // step against 20 steps without it: the same trajectory, 9.4e-14 s later, so within
-    // 1e-9 of each output's range over the window (the motion over 9.4e-14 s is about 3e-11
-    // of it at the 51.7 Hz whirl, and 1e-9 at a 2 kHz contact oscillation).
+    // step against 20 steps without it: the same trajectory, 9.4e-14 s later, so each output
+    // within omega H of its range over the window, for the fastest oscillation the internal
+    // step resolves, omega = pi / solver.step (2.9e-9; measured: 6.1e-10, casing.node[1].ay;
+    // 3e-11 at the 51.7 Hz whirl).
     let f = Fmu::table2("continues");
     f.init(0.0, None);
     let t = run(&f, 1e-4, 10_000);
@@ -102,7 +103,8 @@ fn the_run_continues_after_a_step_too_short_to_integrate() {
             .zip(&without)
             .map(|(a, b)| (a[j] - b[j]).abs())
             .fold(0.0, f64::max);
-        assert!(err <= 1e-9 * range, "{name}: {err:e} of {range:e}");
+        let omega = std::f64::consts::PI / 1e-4;
+        assert!(err <= omega * h * range, "{name}: {err:e} of {range:e}");
     }
     assert_eq!(f.free_state(&mut s), Fmi2Status::Ok);
 }
