@@ -20,7 +20,9 @@ torsion). The matrices come from `dual-rotor matrices` (the library's assembly, 
 - **ROSS** (`ross-rotordynamics`, only if `import ross` works): `ross.utils.newmark` on the same
   matrices and forces, its own way (a Newton loop on the accelerations with a dense solve of the
   effective matrix each iteration, starting from zero acceleration, so its start transient
-  differs slightly); its numba JIT compilation is done before timing.
+  differs slightly); its numba JIT compilation is done before timing. Both APIs, told apart by
+  the signature: ROSS 3.x's `newmark(system_func, rhs_func, t, y_size)` (3.2.0 is the current
+  release) and 2.x's `newmark(func, t, y_size)`.
 
 Prints the wall time per internal step of each, the ratios to the FMU, and the largest
 difference of disc 1's ux between each numpy variant and the FMU relative to the amplitude
@@ -31,6 +33,7 @@ the agreement is what tests/python/test_compare_newmark.py checks.
 import argparse
 import contextlib
 import csv
+import inspect
 import json
 import math
 import os
@@ -198,9 +201,22 @@ def ross_newmark(system, omega, seconds, h=STEP, comm=COMM, record=None):
     def rotor_system(step, **_state):
         return m, d, k, loads.vector(w * t[step])
 
-    newmark(rotor_system, t[:4], m.shape[0])  # JIT compilation, not timed
+    def rhs(step, **_state):
+        return loads.vector(w * t[step])
+
+    if "rhs_func" in inspect.signature(newmark).parameters:
+        # ROSS 3.x: newmark(system_func, rhs_func, t, y_size); its default "simple" scheme
+        # takes the forces from system_func, rhs_func serves the "robust" one.
+        def run(times):
+            return newmark(rotor_system, rhs, times, m.shape[0])
+    else:
+        # ROSS 2.x: newmark(func, t, y_size).
+        def run(times):
+            return newmark(rotor_system, times, m.shape[0])
+
+    run(t[:4])  # JIT compilation, not timed
     t0 = time.perf_counter()
-    y = newmark(rotor_system, t, m.shape[0])
+    y = run(t)
     wall = time.perf_counter() - t0
     return y[nsub::nsub, record], wall, steps
 

@@ -9,9 +9,12 @@ whole start transient, where any difference in the forces, the start or the meth
 show at the 1e-3 level or more. Timing is printed but not asserted.
 """
 import json
+import math
 import os
 import subprocess
 import sys
+
+import pytest
 
 from conftest import BIN, ROOT
 
@@ -36,3 +39,53 @@ def test_numpy_newmark_agrees_with_the_fmu(fmu, tmp_path):
         assert res["per_step_s"][name] > 0
         assert name.split("_")[0] in p.stdout.lower()
     assert "x FMU" in p.stdout
+
+
+# ross.utils.newmark's two signatures: 3.x (3.2.0, the current release) takes the system and the
+# right-hand side functions, 2.x one function. Stand-ins with each signature return the force the
+# system function gives at each time, so the forces reaching ROSS can be checked against
+# U Omega^2 cos(Omega t) at the communication points; CI has no ROSS.
+FAKE_ROSS = {
+    "3.2.0": "def newmark(system_func, rhs_func, t, y_size, newmark_type='simple', **options):\n"
+             "    assert rhs_func(1).shape == (y_size,)\n",
+    "2.3.0": "def newmark(func, t, y_size, **options):\n"
+             "    system_func = func\n",
+}
+FAKE_BODY = """    import numpy as np
+    out = np.zeros((len(t), y_size))
+    for step in range(1, len(t)):
+        m, c, k, rhs = system_func(step, time_step=t[step] - t[step - 1])
+        assert m.shape == c.shape == k.shape == (y_size, y_size)
+        out[step] = rhs
+    return out
+"""
+PROBE = """import json, math, sys
+import numpy as np
+sys.path.insert(0, sys.argv[1])
+import compare_newmark as cn
+n = 4
+z = np.zeros((n, n))
+system = dict(M=np.eye(n), K=np.eye(n), C=z, G_LP=z, G_HP=z,
+              dofs={("lp", 1, "ux"): 0, ("lp", 1, "uy"): 1, ("hp", 2, "ux"): 2, ("hp", 2, "uy"): 3},
+              discs=[dict(structure="lp", node=1, unbalance=2e-4, phase=0.0),
+                     dict(structure="hp", node=2, unbalance=1e-4, phase=0.5)])
+ux, wall, steps = cn.ross_newmark(system, (100.0, -170.0), 0.01, record=0)
+print(json.dumps(dict(ux=list(ux), steps=steps)))
+"""
+
+
+@pytest.mark.parametrize("version", sorted(FAKE_ROSS))
+def test_both_ross_newmark_apis_get_the_same_forces(version, tmp_path):
+    pkg = tmp_path / "ross"
+    pkg.mkdir()
+    (pkg / "__init__.py").write_text(f"__version__ = {version!r}\n")
+    (pkg / "utils.py").write_text(FAKE_ROSS[version] + FAKE_BODY)
+    p = subprocess.run([sys.executable, "-c", PROBE, os.path.join(ROOT, "scripts")],
+                       env=dict(os.environ, PYTHONPATH=str(tmp_path)), capture_output=True,
+                       text=True, timeout=120)
+    assert p.returncode == 0, p.stderr
+    res = json.loads(p.stdout)
+    assert res["steps"] == 100  # 0.01 s of 1e-4 s steps
+    # One value per 1e-3 s communication point, t = 1e-3 .. 1e-2 s: the LP disc's x force.
+    want = [2e-4 * 100.0**2 * math.cos(100.0 * 1e-3 * (i + 1)) for i in range(10)]
+    assert res["ux"] == pytest.approx(want, rel=1e-12, abs=0)
