@@ -14,7 +14,14 @@
 //! onset). The iteration starts from the linear prediction plus the last step's forces; when
 //! no element acts there and none acted at the start of the step, from the linear prediction
 //! (directly, when the last step's forces are zero: then the step is linear unless an element
-//! acts there). It stops when `|r| <= 1e-12 + 1e-10 |z|`.
+//! acts there). It stops when `|r| <= 1e-12 + 1e-10 |z|`, after at least one Newton step
+//! whenever an element acts at the start. The start's residual is small in metres, but not its
+//! forces: an acceleration-dependent force (the unbalance torque `U (x'' sin psi - y'' cos
+//! psi)`) sees the start's error through `q'' = c0 (z - ut)`, amplified by
+//! `c0 = 1 / (beta h^2)`. Accepting the start unchanged once its residual fell below the
+//! tolerance (from about h = 5.5e-6 s on the Table 2 case) left the last step's forces in
+//! place, a one-step lag: a constant unbalance-torque bias proportional to h and U^2, and a
+//! twist error of first order in h.
 //!
 //! The union and every gathered matrix live in buffers sized when the integrator is built:
 //! an iteration allocates nothing.
@@ -389,7 +396,7 @@ impl Condensed {
             let k = self.union.coords(e).len();
             lin.p0[col0..col0 + k].iter().any(|&g| g != 0.0)
         });
-        if !forces_before && !lin.acted {
+        let acts = if !forces_before && !lin.acted {
             // Nothing acted: the start is the linear prediction, and if no element acts there
             // either, the linear step stands (the residual is exactly zero).
             self.z[..m].copy_from_slice(&self.z_lin);
@@ -398,6 +405,7 @@ impl Condensed {
             }
             self.gather_p(lin);
             self.residual(false);
+            true
         } else {
             // Start from the linear prediction plus the last step's forces.
             self.gather_p(lin);
@@ -416,13 +424,17 @@ impl Condensed {
             if !acts && !lin.acted {
                 // No element acts: the linear step stands if it stays so.
                 self.z[..m].copy_from_slice(&self.z_lin);
-                self.evaluate(false, lin, ctx, elements);
+                let acts = self.evaluate(false, lin, ctx, elements);
                 self.residual(false);
+                acts
+            } else {
+                acts
             }
-        }
+        };
+        // One Newton step at least where an element acts (see the module header).
         let mut it = 0;
         let mut residual = norm(&self.r);
-        while residual > 1e-12 + 1e-10 * norm(&self.z[..m]) {
+        while (acts && it == 0) || residual > 1e-12 + 1e-10 * norm(&self.z[..m]) {
             it += 1;
             if it > NEWTON_MAX_ITER || !residual.is_finite() {
                 return Err(NewtonError::Diverged {
@@ -450,7 +462,7 @@ impl Condensed {
                 self.evaluate(true, lin, ctx, elements);
                 self.residual(true);
                 let trial = norm(&self.rn);
-                if trial < residual || lambda < 1e-3 {
+                if trial < residual || trial == 0.0 || lambda < 1e-3 {
                     std::mem::swap(&mut self.z, &mut self.zn);
                     std::mem::swap(&mut self.r, &mut self.rn);
                     residual = trial;
