@@ -8,10 +8,19 @@
    the largest step whose two differences are both below 0.5 %, half the 1 % requirement, as a
    margin for other speeds and parameters than this one case (the criterion the default
    solver.step = 1e-4 s was chosen by).
+3. Transient with rub (Table 2 case from rest, 0.2 s, output at every internal step): each
+   impact's peak normal force, and the RMS normal force and disc-1 ux RMS over 50 ms windows
+   (sampled every 1e-4 s), at 1e-4, 5e-5, 2.5e-5 and 1e-5 s against a reference at 1e-6 s.
+   Reported: the first impact's and the grazing (weakest) impact's peak differences, the
+   largest over all impacts and windows, and the largest step whose transient differences are
+   all below 1 %.
+
+The last lines printed state the default step's errors and whether it meets the 0.5 % rule;
+the README and docs/sweeps-performance.md quote them.
 
 --geometry NAME|FILE runs another geometry than the FMU's default (model.geometry: a shipped
-name such as engine-scale-geometry.json, or a file's path). Writes convergence.csv and
-convergence.png to --out (default out/) and prints a Markdown table.
+name such as engine-scale-geometry.json, or a file's path). Writes convergence.csv,
+convergence_transient.csv and convergence.png to --out (default out/) and prints a Markdown table.
 """
 import argparse
 import csv
@@ -28,6 +37,13 @@ W = 3000 * np.pi / 30
 STEPS = [4e-4, 2e-4, 1e-4, 5e-5]
 COMM = 4e-4  # a multiple of every step tried
 MARGIN = 0.005
+DEFAULT_STEP = 1e-4
+TRANSIENT_STEPS = [1e-4, 5e-5, 2.5e-5, 1e-5]
+TRANSIENT_REF = 1e-6
+TRANSIENT_STOP = 0.2
+WINDOW = 0.05
+SAMPLE = 1e-4  # the windows' sampling, a multiple of every transient step
+TRANSIENT_LIMIT = 0.01
 
 
 def run(args, geometry=None):
@@ -40,6 +56,65 @@ def run(args, geometry=None):
     r = simulate_fmu(FMU, stop_time=stop, output_interval=COMM, start_values=sv,
                      output=["disc[1].ux", "rub.normal_force"])
     return step, rub, r["time"], r["disc[1].ux"], r["rub.normal_force"]
+
+
+def run_transient(step, geometry=None):
+    """From rest with rub, output at every internal step."""
+    from fmpy import simulate_fmu
+    sv = {"lp.speed": W, "hp.speed": -1.7 * W, "rub.enabled": True, "solver.step": step,
+          "solver.start_steady": False}
+    if geometry:
+        sv["model.geometry"] = geometry
+    r = simulate_fmu(FMU, stop_time=TRANSIENT_STOP, output_interval=step, start_values=sv,
+                     output=["disc[1].ux", "rub.normal_force", "rub.contact"])
+    return step, r["time"], r["disc[1].ux"], r["rub.normal_force"], r["rub.contact"].astype(bool)
+
+
+def impacts(t, f, contact):
+    """(onset time, peak normal force) of each contact episode."""
+    edge = np.diff(contact.astype(int))
+    on = np.flatnonzero(edge > 0) + 1
+    if contact[0]:
+        on = np.concatenate([[0], on])
+    off = np.flatnonzero(edge < 0) + 1
+    out = []
+    for a in on:
+        later = off[off > a]
+        b = later[0] if len(later) else len(f)
+        out.append((t[a], np.max(f[a:b])))
+    return out
+
+
+def windowed(t, x):
+    """RMS of x over each WINDOW, from the samples on the SAMPLE grid."""
+    k = t / SAMPLE
+    grid = np.abs(k - np.round(k)) < 1e-6
+    tg, xg = t[grid], x[grid]
+    edges = np.arange(0.0, TRANSIENT_STOP + WINDOW / 2, WINDOW)
+    return np.array([np.sqrt(np.mean(xg[(tg > a + 1e-9) & (tg <= b + 1e-9)] ** 2))
+                     for a, b in zip(edges[:-1], edges[1:])])
+
+
+def transient_metrics(runs):
+    """Per step: (step, first impact peak difference, grazing impact peak difference, largest
+    impact peak difference, largest windowed RMS F_N difference, largest windowed RMS ux
+    difference), all relative to the reference; and the reference's impacts."""
+    _, t_r, x_r, f_r, c_r = runs[TRANSIENT_REF]
+    ref = impacts(t_r, f_r, c_r)
+    wf_r, wx_r = windowed(t_r, f_r), windowed(t_r, x_r)
+    weakest = int(np.argmin([p for _, p in ref]))
+    rows = []
+    for h in TRANSIENT_STEPS:
+        _, t, x, f, c = runs[h]
+        imp = impacts(t, f, c)
+        if len(imp) != len(ref):
+            raise SystemExit(f"step {h:g}: {len(imp)} impacts in {TRANSIENT_STOP} s, the reference "
+                             f"has {len(ref)}: the transient case does not compare")
+        peak = [abs(p - pr) / pr for (_, p), (_, pr) in zip(imp, ref)]
+        d_wf = np.max(np.abs(windowed(t, f) - wf_r) / wf_r)
+        d_wx = np.max(np.abs(windowed(t, x) - wx_r) / wx_r)
+        rows.append((h, peak[0], peak[weakest], max(peak), d_wf, d_wx))
+    return rows, ref, weakest
 
 
 def spectrum(x):
@@ -65,6 +140,8 @@ def main():
     with ProcessPoolExecutor() as pool:
         free = {h: (t, x) for h, _, t, x, _ in pool.map(runner, free_jobs)}
         rubbed = {h: (t, x, f) for h, _, t, x, f in pool.map(runner, rub_jobs)}
+        transient = {r[0]: r for r in pool.map(functools.partial(run_transient, geometry=geometry),
+                                                 TRANSIENT_STEPS + [TRANSIENT_REF])}
 
     t_ref, x_ref = free[STEPS[0] / 32]
     amp = np.max(np.abs(x_ref))
@@ -97,6 +174,35 @@ def main():
         order = f"{o:.2f}" if np.isfinite(o) else "-"
         print(f"| {h:.2e} | {e:.2e} | {order} | {rms:.3f} | {rms4:.3f} | {100 * dr:.2f} % | {100 * ds:.2f} % |")
     print(f"\nlargest step with both rub differences below {100 * MARGIN:g} %: {chosen}")
+
+    trows, ref, weakest = transient_metrics(transient)
+    with open(os.path.join(a.out, "convergence_transient.csv"), "w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(["solver_step_s", "first_impact_peak_difference_rel", "grazing_impact_peak_difference_rel",
+                    "largest_impact_peak_difference_rel", "largest_window_rms_normal_force_difference_rel",
+                    "largest_window_rms_ux_difference_rel"])
+        w.writerows(trows)
+    (t0, p0), (tg, pg) = ref[0], ref[weakest]
+    print(f"\nTransient from rest with rub, {TRANSIENT_STOP:g} s, against solver.step = {TRANSIENT_REF:g} s: "
+          f"{len(ref)} impacts, the first at {t0:.4f} s (peak {p0:.1f} N), the grazing one at {tg:.4f} s "
+          f"(peak {pg:.1f} N); RMS over {1e3 * WINDOW:g} ms windows.\n")
+    print("| solver.step (s) | first impact peak | grazing impact peak | largest impact peak | largest window RMS F_N | largest window RMS ux |")
+    print("|---:|---:|---:|---:|---:|---:|")
+    for h, *d in trows:
+        print(f"| {h:.2e} | " + " | ".join(f"{100 * v:.2f} %" for v in d) + " |")
+    fine = [r[0] for r in trows if max(r[1:]) < TRANSIENT_LIMIT]
+    transient_ok = max(fine) if fine else None
+    print(f"\nlargest step with every transient difference below {100 * TRANSIENT_LIMIT:g} %: {transient_ok}")
+
+    # The default step's errors, as the README and the docs quote them.
+    d = {r[0]: r for r in rows}[DEFAULT_STEP]
+    td = {r[0]: r for r in trows}[DEFAULT_STEP]
+    meets = d[5] < MARGIN and d[6] < MARGIN
+    print(f"\ndefault solver.step = {DEFAULT_STEP:g} s: error without contact {d[1]:.2e} (order {d[2]:.2f}); "
+          f"steady rub against a 4x finer step: RMS normal force {100 * d[5]:.2f} %, spectrum {100 * d[6]:.2f} % "
+          f"({'meets' if meets else 'misses'} the {100 * MARGIN:g} % rule); transient from rest: first impact "
+          f"peak {100 * td[1]:.2f} %, grazing impact peak {100 * td[2]:.1f} %, windowed RMS normal force "
+          f"{100 * td[4]:.1f} %, windowed RMS ux {100 * td[5]:.1f} %")
 
     import matplotlib
     matplotlib.use("Agg")
