@@ -101,6 +101,8 @@ def transient_metrics(runs):
     difference), all relative to the reference; and the reference's impacts."""
     _, t_r, x_r, f_r, c_r = runs[TRANSIENT_REF]
     ref = impacts(t_r, f_r, c_r)
+    if not ref:
+        return [], ref, None
     wf_r, wx_r = windowed(t_r, f_r), windowed(t_r, x_r)
     weakest = int(np.argmin([p for _, p in ref]))
     rows = []
@@ -182,27 +184,31 @@ def main():
                     "largest_impact_peak_difference_rel", "largest_window_rms_normal_force_difference_rel",
                     "largest_window_rms_ux_difference_rel"])
         w.writerows(trows)
-    (t0, p0), (tg, pg) = ref[0], ref[weakest]
-    print(f"\nTransient from rest with rub, {TRANSIENT_STOP:g} s, against solver.step = {TRANSIENT_REF:g} s: "
-          f"{len(ref)} impacts, the first at {t0:.4f} s (peak {p0:.1f} N), the grazing one at {tg:.4f} s "
-          f"(peak {pg:.1f} N); RMS over {1e3 * WINDOW:g} ms windows.\n")
-    print("| solver.step (s) | first impact peak | grazing impact peak | largest impact peak | largest window RMS F_N | largest window RMS ux |")
-    print("|---:|---:|---:|---:|---:|---:|")
-    for h, *d in trows:
-        print(f"| {h:.2e} | " + " | ".join(f"{100 * v:.2f} %" for v in d) + " |")
-    fine = [r[0] for r in trows if max(r[1:]) < TRANSIENT_LIMIT]
-    transient_ok = max(fine) if fine else None
-    print(f"\nlargest step with every transient difference below {100 * TRANSIENT_LIMIT:g} %: {transient_ok}")
-
-    # The default step's errors, as the README and the docs quote them.
     d = {r[0]: r for r in rows}[DEFAULT_STEP]
-    td = {r[0]: r for r in trows}[DEFAULT_STEP]
     meets = d[5] < MARGIN and d[6] < MARGIN
-    print(f"\ndefault solver.step = {DEFAULT_STEP:g} s: error without contact {d[1]:.2e} (order {d[2]:.2f}); "
-          f"steady rub against a 4x finer step: RMS normal force {100 * d[5]:.2f} %, spectrum {100 * d[6]:.2f} % "
-          f"({'meets' if meets else 'misses'} the {100 * MARGIN:g} % rule); transient from rest: first impact "
-          f"peak {100 * td[1]:.2f} %, grazing impact peak {100 * td[2]:.1f} %, windowed RMS normal force "
-          f"{100 * td[4]:.1f} %, windowed RMS ux {100 * td[5]:.1f} %")
+    summary = (f"default solver.step = {DEFAULT_STEP:g} s: error without contact {d[1]:.2e} (order {d[2]:.2f}); "
+               f"steady rub against a 4x finer step: RMS normal force {100 * d[5]:.2f} %, spectrum "
+               f"{100 * d[6]:.2f} % ({'meets' if meets else 'misses'} the {100 * MARGIN:g} % rule)")
+    if not ref:
+        print(f"\nTransient from rest with rub: no contact in {TRANSIENT_STOP:g} s, nothing to compare")
+    else:
+        (t0, p0), (tg, pg) = ref[0], ref[weakest]
+        print(f"\nTransient from rest with rub, {TRANSIENT_STOP:g} s, against solver.step = {TRANSIENT_REF:g} s: "
+              f"{len(ref)} impacts, the first at {t0:.4f} s (peak {p0:.1f} N), the grazing one at {tg:.4f} s "
+              f"(peak {pg:.1f} N); RMS over {1e3 * WINDOW:g} ms windows.\n")
+        print("| solver.step (s) | first impact peak | grazing impact peak | largest impact peak | largest window RMS F_N | largest window RMS ux |")
+        print("|---:|---:|---:|---:|---:|---:|")
+        for h, *diff in trows:
+            print(f"| {h:.2e} | " + " | ".join(f"{100 * v:.2f} %" for v in diff) + " |")
+        fine = [r[0] for r in trows if max(r[1:]) < TRANSIENT_LIMIT]
+        transient_ok = max(fine) if fine else None
+        print(f"\nlargest step with every transient difference below {100 * TRANSIENT_LIMIT:g} %: {transient_ok}")
+        td = {r[0]: r for r in trows}[DEFAULT_STEP]
+        summary += (f"; transient from rest: first impact peak {100 * td[1]:.2f} %, grazing impact peak "
+                    f"{100 * td[2]:.2f} %, windowed RMS normal force {100 * td[4]:.2f} %, windowed RMS ux "
+                    f"{100 * td[5]:.2f} %")
+    # The default step's errors, as the README and the docs quote them.
+    print("\n" + summary)
 
     import matplotlib
     matplotlib.use("Agg")
