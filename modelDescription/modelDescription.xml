@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="DualRotorCasing" guid="{d7822dad-a16f-62a0-9cad-0247da3b5d3b}" description="Rub-impact dynamics of a dual-rotor aero-engine (LP and HP Timoshenko-beam rotors on bearings) with its casing: spool speeds and disc unbalances in; node, disc, bearing and rub responses out" generationTool="DualRotorCasing build.rs" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="DualRotorCasing" guid="{275f9fab-bfc7-6391-321a-be0c635808cf}" description="Rub-impact dynamics of a dual-rotor aero-engine (LP and HP Timoshenko-beam rotors on bearings) with its casing: spool speeds and disc unbalances in; node, disc, bearing and rub responses out" generationTool="DualRotorCasing build.rs" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="DualRotorCasing" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -249,7 +249,7 @@
       <Real unit="s" min="0.0" max="0.01" start="1.9003575294554668e-5"/>
     </ScalarVariable>
     <!-- Index 44 -->
-    <ScalarVariable name="solver.step" valueReference="202" description="largest internal step of the implicit integrator" causality="parameter" variability="fixed">
+    <ScalarVariable name="solver.step" valueReference="202" description="largest internal step of the implicit integrator (second order); at the default 1e-4 s the Table 2 case&apos;s steady rub statistics are within 0.77 % of a 4x finer step, a grazing impact&apos;s peak force from rest 35 % off: use 1e-5 s for impact peaks and transients (scripts/convergence.py)" causality="parameter" variability="fixed">
       <Real unit="s" displayUnit="ms" min="1e-6" max="0.01" start="0.0001"/>
     </ScalarVariable>
     <!-- Index 45 -->

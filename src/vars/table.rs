@@ -323,7 +323,10 @@ pub fn table(g: &Geometry, sizes: &Sizes) -> Vec<VarSpec> {
         DEFAULT_STEP,
         Some("s"),
         Some("ms"),
-        "largest internal step of the implicit integrator",
+        "largest internal step of the implicit integrator (second order); at the default 1e-4 \
+         s the Table 2 case's steady rub statistics are within 0.77 % of a 4x finer step, a \
+         grazing impact's peak force from rest 35 % off: use 1e-5 s for impact peaks and \
+         transients (scripts/convergence.py)",
     );
     b.param(
         "solver.hht_alpha",
