@@ -140,8 +140,9 @@ fn with_rub_the_motion_before_the_first_contact_converges_with_order_two() {
 }
 
 /// Fine steps, where a reference run is made: the twist converges as h^2 from 1e-5 to
-/// 1.25e-6 s (19 or more internal steps per 1e-4 s once left the unbalance torque biased by a
-/// one-step lag, and the twist converging only as h).
+/// 1.25e-6 s. From 19 internal steps per 1e-4 s on, the Newton iteration once accepted its
+/// start unchanged, the last step's forces: the unbalance torque carried a one-step lag, a bias
+/// proportional to h, and the observed orders here were 1.03 and 0.97.
 #[test]
 fn the_twist_converges_as_h_squared_at_fine_steps() {
     let p = orders(
