@@ -9,7 +9,8 @@
 //!   and the full default case (rub and coupling on) before its first contact, at the default
 //!   step and below: 1e-4, 5e-5 and 2.5e-5 s.
 //! - The twist at fine steps, 1e-5 down to 1.25e-6 s, where references are computed: two
-//!   observed orders, one over 1e-5 .. 2.5e-6 s and one over 5e-6 .. 1.25e-6 s.
+//!   observed orders, one over 1e-5 .. 2.5e-6 s and one over 5e-6 .. 1.25e-6 s; and disc 1's
+//!   mean unbalance torque, the same at 17 and at 19 internal steps per 1e-4 s.
 //!
 //! Each case starts from rest at the Table 2 speeds (LP 3000 rev/min, HP -1.7 x LP) with the
 //! paper's unbalance, so that the start transient excites every mode the step must resolve.
@@ -153,4 +154,37 @@ fn the_twist_converges_as_h_squared_at_fine_steps() {
         Reading::Twist,
     );
     assert_second_order("disc-1 twist at fine steps", &p);
+}
+
+/// Disc 1's mean unbalance torque over 10 ms of the Table 2 case from its linear steady state
+/// (rub off) with `step`.
+fn mean_unbalance_torque(step: f64) -> f64 {
+    let mut cfg = SimConfig::new(Geometry::default_model());
+    cfg.rub_enabled = false;
+    cfg.start_steady = true;
+    cfg.step = step;
+    let inputs = InputValues::from_geometry(&cfg.geometry, [LP, HP]);
+    let mut s = Simulation::new(cfg, 0.0, inputs).expect("the simulation builds");
+    s.advance(0.01).expect("the step succeeds");
+    let n = 100;
+    (0..n)
+        .map(|_| {
+            s.advance(COMM).expect("the step succeeds");
+            s.unbalance_torque(0)
+        })
+        .sum::<f64>()
+        / n as f64
+}
+
+/// 6e-6 and 5.5e-6 s, 17 and 19 internal steps per 1e-4 s: the mean unbalance torques agree
+/// within 1e-7 N m, where the one-step lag at 19 internal steps shifted it by 8e-6 N m (a bias
+/// of U^2-order proportional to the step).
+#[test]
+fn the_unbalance_torque_has_no_bias_at_fine_steps() {
+    let (coarse, fine) = (mean_unbalance_torque(6e-6), mean_unbalance_torque(5.5e-6));
+    eprintln!("mean T_z of disc 1: {coarse:.9e} N m at 6e-6 s, {fine:.9e} N m at 5.5e-6 s");
+    assert!(
+        (coarse - fine).abs() <= 1e-7,
+        "mean T_z of disc 1: {coarse:.9e} N m at 6e-6 s, {fine:.9e} N m at 5.5e-6 s"
+    );
 }
