@@ -15,7 +15,7 @@ use common::eigen::{Mode, ModeType, Speeds, Whirl, modes, quadratic_eigen};
 
 use dual_rotor_casing::fe::{BeamElement, Material, RigidDisc, Section};
 use dual_rotor_casing::model::samples::{
-    bearing_to_ground, disc, friswell_5_9_1, friswell_5_9_9, single_rotor,
+    bearing_to_ground, disc, friswell_5_9_1, friswell_5_9_9, single_rotor, with_envelope,
 };
 use dual_rotor_casing::model::{Geometry, Model, ModelOptions};
 use faer::{Mat, c64};
@@ -653,11 +653,16 @@ fn friswell_5_9_2_anisotropic_bearings() {
 
 /// Example 5.9.9 as published (MODEL.md): the 5.9.1 shaft (6 elements of 0.25 m, d = 0.05 m,
 /// E = 211 GPa, G = 81.2 GPa, rho = 7810 kg/m^3), bearings of 10 MN/m at 0 and 1.0 m (nodes
-/// 1 and 5), and a single disc, Do 0.35 m (51.52 kg, Id 0.4235, Ip 0.805 kg m^2), at the free
-/// end 1.5 m (node 7).
+/// 1 and 5), and a single disc, Do 0.35 m, 0.07 m wide, of the shaft's steel (51.52 kg, Id
+/// 0.4235, Ip 0.805 kg m^2), at the free end 1.5 m (node 7).
 fn overhung_5_9_9() -> Geometry {
     let mut g = single_rotor(211e9, 81.2e9, 7810.0, 0.25, 6, 0.05, 0.0);
-    g.discs.push(disc(7, 51.52, 0.4235, 0.805));
+    g.discs.push(with_envelope(
+        disc(7, 51.52, 0.4235, 0.805),
+        0.175,
+        0.07,
+        "m",
+    ));
     g.bearings.push(bearing_to_ground(1, 10e6, 10e6));
     g.bearings.push(bearing_to_ground(5, 10e6, 10e6));
     g
