@@ -1,12 +1,17 @@
 //! The Table 2 case's outputs pinned bit for bit: every Real output of the FMU, by name, every
-//! 20 ms over 0.6 s (contact included), through the C API. The expected bits were recorded
-//! before the code was restructured into its current layers (`tests/data/table2-golden.csv`,
+//! 20 ms over 0.6 s and at the first ten other 1 ms steps in contact, through the C API (`tests/data/table2-golden.csv`,
 //! written with `GOLDEN_RECORD=1 cargo test --release --test fmi table2_golden`); a
-//! restructuring that changes no physics must reproduce them exactly. The recording is of the
-//! engine-scale geometry (the default before the paper-fit design), so the case runs with
-//! `model.geometry` = `engine-scale-geometry.json`. It also predates the unbalance coupling, so
-//! the case runs with `model.unbalance_coupling` false; outputs added since (the coupling's
-//! torques, the damping power) are not in it.
+//! restructuring that changes no physics must reproduce them exactly. The case runs the
+//! engine-scale geometry (`model.geometry` = `engine-scale-geometry.json`, the default before
+//! the paper-fit design) with `model.unbalance_coupling` false, as the first recording, made
+//! before the code was restructured into its current layers, did; outputs added since that
+//! recording (the coupling's torques, the damping power) are not in it.
+//!
+//! Re-recorded when the engine-scale geometry's physics changed (issue 19): its casing got a
+//! bore that encloses the rub disc (a stepped 4 mm tube, 66.6 kg instead of 43.7 kg, mounts
+//! scaled with it), its discs their own Id = Ip/2 + m w^2/12, and its bearings were refitted
+//! to Table 1. With that casing the 20 ms instants of the first recording hold one contact
+//! only (at 0.58 s), so the first ten other steps in contact are pinned too.
 
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
@@ -34,12 +39,16 @@ fn run() -> (BTreeMap<(String, String), u64>, usize) {
     fmu.init(0.0, None);
     let mut out = BTreeMap::new();
     let mut contacts = 0;
+    let mut extras = 0;
     let h = 1e-3;
     for k in 1..=600 {
         let t = (k - 1) as f64 * h;
         assert_eq!(fmu.step(t, h), Fmi2Status::Ok, "step at {t}");
-        if k % 20 == 0 {
-            contacts += usize::from(fmu.get_bool("rub.contact"));
+        let touching = fmu.get_bool("rub.contact");
+        let extra = touching && k % 20 != 0 && extras < 10;
+        extras += usize::from(extra);
+        if k % 20 == 0 || extra {
+            contacts += usize::from(touching);
             for n in &names {
                 out.insert(
                     (format!("{:.3}", k as f64 * h), n.clone()),
