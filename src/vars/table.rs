@@ -217,7 +217,7 @@ pub fn table(g: &Geometry, sizes: &Sizes) -> Vec<VarSpec> {
         r(|x| x.casing_offset_x_m, 8e-5),
         Some("m"),
         Some("um"),
-        "casing centre offset x_m",
+        "casing centre offset x_m: the bore centre sits at -(x_m, y_m) from the casing node, so the gap is smallest (c) towards +(x_m, y_m)",
     );
     b.param(
         "rub.casing_offset_y",
@@ -226,7 +226,7 @@ pub fn table(g: &Geometry, sizes: &Sizes) -> Vec<VarSpec> {
         r(|x| x.casing_offset_y_m, 0.0),
         Some("m"),
         Some("um"),
-        "casing centre offset y_m",
+        "casing centre offset y_m: the bore centre sits at -(x_m, y_m) from the casing node, so the gap is smallest (c) towards +(x_m, y_m)",
     );
     b.param(
         "rub.friction_regularisation",
