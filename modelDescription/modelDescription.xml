@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="DualRotorCasing" guid="{275f9fab-bfc7-6391-321a-be0c635808cf}" description="Rub-impact dynamics of a dual-rotor aero-engine (LP and HP Timoshenko-beam rotors on bearings) with its casing: spool speeds and disc unbalances in; node, disc, bearing and rub responses out" generationTool="DualRotorCasing build.rs" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="DualRotorCasing" guid="{53f4198e-051a-ffa6-0926-5efae7ef63df}" description="Rub-impact dynamics of a dual-rotor aero-engine (LP and HP Timoshenko-beam rotors on bearings) with its casing: spool speeds and disc unbalances in; node, disc, bearing and rub responses out" generationTool="DualRotorCasing build.rs" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="DualRotorCasing" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -117,11 +117,11 @@
       <Real unit="m" displayUnit="um" min="1e-7" max="0.01" start="0.0001"/>
     </ScalarVariable>
     <!-- Index 11 -->
-    <ScalarVariable name="rub.casing_offset_x" valueReference="104" description="casing centre offset x_m" causality="parameter" variability="tunable">
+    <ScalarVariable name="rub.casing_offset_x" valueReference="104" description="casing centre offset x_m: the bore centre sits at -(x_m, y_m) from the casing node, so the gap is smallest (c) towards +(x_m, y_m)" causality="parameter" variability="tunable">
       <Real unit="m" displayUnit="um" min="-0.01" max="0.01" start="8e-5"/>
     </ScalarVariable>
     <!-- Index 12 -->
-    <ScalarVariable name="rub.casing_offset_y" valueReference="105" description="casing centre offset y_m" causality="parameter" variability="tunable">
+    <ScalarVariable name="rub.casing_offset_y" valueReference="105" description="casing centre offset y_m: the bore centre sits at -(x_m, y_m) from the casing node, so the gap is smallest (c) towards +(x_m, y_m)" causality="parameter" variability="tunable">
       <Real unit="m" displayUnit="um" min="-0.01" max="0.01" start="0.0"/>
     </ScalarVariable>
     <!-- Index 13 -->
