@@ -143,6 +143,12 @@ pub struct DiscSpec {
     pub id_kg_m2: f64,
     #[serde(rename = "Ip_kg_m2")]
     pub ip_kg_m2: f64,
+    /// The disc's envelope: all of its mass lies within `outer_radius_m` of the axis and within
+    /// `width_m` along it, and is of `material` (a name in the file's `materials`, which gives
+    /// its density). The rub disc's outer radius is the rub radius.
+    pub outer_radius_m: f64,
+    pub width_m: f64,
+    pub material: String,
     /// Default unbalance U = m e (kg m) and its phase (rad) relative to the spool angle.
     #[serde(default)]
     pub unbalance_kg_m: f64,
@@ -543,6 +549,15 @@ impl Geometry {
             positive(&f("mass_kg"), d.mass_kg)?;
             non_negative(&f("Id_kg_m2"), d.id_kg_m2)?;
             non_negative(&f("Ip_kg_m2"), d.ip_kg_m2)?;
+            positive(&f("outer_radius_m"), d.outer_radius_m)?;
+            positive(&f("width_m"), d.width_m)?;
+            if !self.materials.contains_key(&d.material) {
+                return Err(invalid(
+                    f("material"),
+                    &d.material,
+                    "no such entry in `materials`",
+                ));
+            }
             non_negative(&f("unbalance_kg_m"), d.unbalance_kg_m)?;
             finite(&f("unbalance_phase_rad"), d.unbalance_phase_rad)?;
         }
