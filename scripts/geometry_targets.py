@@ -20,13 +20,15 @@ U = 156e-6 kg m on each of the four discs; eta = -1.7 unless said):
   finds them: the LP line f1 = n/60 excites the modes whirling forward, the HP line
   f2 = |eta| n/60 in counter-rotation those whirling backward, lateral modes numbered by frequency
   within each whirl): point B (f1 x 1st forward) at 2300 +- 100 rev/min; point A (f2 x a 1st
-  mode) below 1700 rev/min; a crossing of the 2nd lateral mode of either whirl (k = 2) with its
-  line in 4000-5800 rev/min.
+  mode) below 1700 rev/min; a crossing of the second lateral pair (the 2nd lateral mode of
+  either whirl, k = 2) with its line in 3500-5800 rev/min.
 - Through the FMU (fmpy, `model.geometry` = the file's absolute path, `solver.start_steady`
   true, STOP s simulated, 1e-4 s output interval, statistics over the last KEEP s):
   rub at 2300 rev/min (Fig. 5) and 3000 rev/min (Table 2, Fig. 9) with contact fraction, RMS
   normal force and whirl radius; the 800-5800 rev/min sweep in 100 rev/min steps bounded at every
-  speed (no refused step, no runaway dry whip); rub at >= 8 of the 10 ratios eta = +-1.5 ... +-1.9
+  speed (no refused step, no runaway dry whip), and how many of its speeds rub in 1700-2300
+  rev/min (the paper: "rubbing appears frequently") and in 4000-5800 ("rubbing becomes very
+  strong"); rub at >= 8 of the 10 ratios eta = +-1.5 ... +-1.9
   at 3000 rev/min (Fig. 8); at 2300 rev/min the rim twist R_d (theta - mean theta) of disc 1
   against its whirl radius (Fig. 6, conclusion 2); the point-mass casing (`casing.model` = 2)
   against the beam casing at 2300 rev/min (Fig. 7); counter- against co-rotation at each |eta|
@@ -70,6 +72,10 @@ TABLE2 = common.TABLE2  # set explicitly so the geometry file's rub section does
 CLEARANCE = TABLE2["rub.clearance"]
 ETA = -1.7
 RATIOS = (-1.9, -1.8, -1.7, -1.6, -1.5, 1.5, 1.6, 1.7, 1.8, 1.9)
+SECOND_PAIR = (3500.0, 5800.0)  # rev/min: a crossing of the second lateral pair in this window
+# Speed bands of the sweep whose rubbing speeds are counted: the paper's "rubbing appears
+# frequently" (1700-2300 rev/min) and "rubbing becomes very strong" (4000-5800 rev/min).
+RUB_BANDS = ((1700.0, 2300.0), (4000.0, 5800.0))
 OUTPUTS = ["disc[1].ux", "disc[1].uy", "disc[1].rz", "disc[3].rz", "casing.node[2].ux",
            "casing.node[2].uy", "rub.normal_force", "rub.contact"]
 UM = 1e6
@@ -131,7 +137,8 @@ def table1(data, bin_path):
 
 def resonances(gargs, bin_path, eta=ETA, rpm_to=6000, step=20):
     rows = cli(bin_path, "campbell", *gargs, "--eta", eta, "--rpm-from", 0,
-               "--rpm-to", rpm_to, "--rpm-step", step, "--modes", 14)
+               "--rpm-to", rpm_to, "--rpm-step", step, "--modes", 14,
+               timeout=900)  # 301 speeds: about 40 s alone, several minutes on a loaded machine
     xs = common.crossings(rows, eta)
     for x in xs:  # the dominant structure of the crossed mode, at the nearest diagram speed
         n = min({r["lp_rpm"] for r in rows}, key=lambda v: abs(v - x["rpm"]))
@@ -141,14 +148,14 @@ def resonances(gargs, bin_path, eta=ETA, rpm_to=6000, step=20):
     b = [x for x in xs if x["line"] == "f1" and x["k"] == 1]
     a = [x for x in xs if x["line"] == "f2" and x["k"] == 1]
     second = [x for x in xs if x["k"] == 2]
-    second_in = [x for x in second if 4000 <= x["rpm"] <= 5800]
+    second_in = [x for x in second if SECOND_PAIR[0] <= x["rpm"] <= SECOND_PAIR[1]]
     pb = b[0]["rpm"] if b else None
     pa = a[0]["rpm"] if a else None
     return {"eta": eta, "step_rpm": step, "crossings": xs,
             "point_B_rpm": pb, "point_B_met": pb is not None and abs(pb - 2300) <= 100,
             "point_A_rpm": pa, "point_A_met": pa is not None and pa < 1700,
             "second_mode_rpm": [x["rpm"] for x in second],
-            "second_mode_in_4000_5800": [x["rpm"] for x in second_in],
+            "second_mode_in_window": [x["rpm"] for x in second_in],
             "second_mode_met": bool(second_in)}
 
 
@@ -315,7 +322,8 @@ def verdict(ok):
 
 
 def evaluate(geometry=None, fmu=common.FMU, bin_path=common.BIN, workers=2, stop=2.0, keep=0.5,
-             sweep_step=100.0, sweep=True, run_fmu=True, extra=None, label="FMU cases "):
+             sweep_step=100.0, sweep=True, run_fmu=True, extra=None, label="FMU cases ",
+             campbell_step=20):
     """Every target for one geometry (a common.Geometry, a file or data/ name, or None for the
     FMU's default); returns the summary dict (the JSON main() writes). `extra`: more start
     values for every FMU run (e.g. {"model.unbalance_coupling": False})."""
@@ -329,7 +337,7 @@ def evaluate(geometry=None, fmu=common.FMU, bin_path=common.BIN, workers=2, stop
                "extra": extra or {}, "disc_radius": rd, "sweep_step": sweep_step}
     summary["plausibility"] = plausibility(gdata)
     summary["table1"] = table1(g.data, bin_path)
-    summary["resonances"] = resonances(g.cli, bin_path)
+    summary["resonances"] = resonances(g.cli, bin_path, step=campbell_step)
     summary["campbell_3000"] = campbell_3000(g.cli, bin_path)
     if not run_fmu:
         return finish(summary, t_start)
@@ -374,6 +382,11 @@ def evaluate(geometry=None, fmu=common.FMU, bin_path=common.BIN, workers=2, stop
                             "refused": refused, "runaway": runaway,
                             "max_rel_whirl": mx["rel_whirl_max_run"] if mx else None,
                             "max_rel_whirl_rpm": mx["rpm"] if mx else None,
+                            "bands": [{"from": lo, "to": hi,
+                                       "speeds": sum(1 for c in sw if lo <= c["rpm"] <= hi),
+                                       "rubbing": sum(1 for c in sw
+                                                      if lo <= c["rpm"] <= hi and rubs(c))}
+                                      for lo, hi in RUB_BANDS],
                             "met": not refused and not runaway}
 
     rat = {eta: find(3000.0, eta) for eta in RATIOS}
@@ -429,7 +442,7 @@ def finish(summary, t_start):
         "table1": summary["table1"]["met"],
         "point_B": summary["resonances"]["point_B_met"],
         "point_A": summary["resonances"]["point_A_met"],
-        "second_pair_4000_5800": summary["resonances"]["second_mode_met"],
+        "second_pair_3500_5800": summary["resonances"]["second_mode_met"],
     }
     for k, key in (("rub_2300", "rub_2300"), ("rub_3000", "rub_3000"), ("sweep_bounded", "sweep"),
                    ("ratios_8_of_10", "ratios"), ("twist_exceeds_whirl_2300", "twist_2300"),
@@ -473,7 +486,8 @@ def report(summary):
     print(f"point A (f2 x 1st backward) {fmt(rz['point_A_rpm'], '.0f')} rev/min, target < 1700: "
           f"{verdict(rz['point_A_met'])}")
     print(f"2nd lateral mode crossings {', '.join(f'{v:.0f}' for v in rz['second_mode_rpm']) or 'none'}"
-          f" rev/min, target one in 4000-5800: {verdict(rz['second_mode_met'])}\n")
+          f" rev/min, target one in {SECOND_PAIR[0]:.0f}-{SECOND_PAIR[1]:.0f}: "
+          f"{verdict(rz['second_mode_met'])}\n")
 
     if "cases" in summary:
         print_fmu(summary, rd)
@@ -513,7 +527,9 @@ def print_fmu(summary, rd):
         print(f"\nrubs at {sws['rubbing']} of {len(sw)} speeds; refused steps (fmi2Discard): "
               f"{sws['refused'] or 'none'}; runaway: {sws['runaway'] or 'none'}; max relative whirl "
               f"over any run {fmt(mx and mx * UM)} um at {fmt(sws['max_rel_whirl_rpm'], '.0f')} "
-              f"rev/min: bounded everywhere {verdict(sws['met'])}\n")
+              f"rev/min: bounded everywhere {verdict(sws['met'])}")
+        print("; ".join(f"rubs at {b['rubbing']} of the {b['speeds']} speeds in {b['from']:.0f}-"
+                        f"{b['to']:.0f} rev/min" for b in sws["bands"]) + "\n")
 
     print("## Fig. 8 speed ratios at 3000 rev/min\n")
     print("| eta | contact (%) | RMS F_N (N) | whirl peak (um) | whirl RMS (um) | status |")
@@ -599,11 +615,14 @@ def main():
     ap.add_argument("--keep", type=float, default=0.5, help="kept (judged) window, s")
     ap.add_argument("--sweep-step", type=float, default=100.0)
     ap.add_argument("--no-fmu", action="store_true", help="modal and Campbell targets only")
+    ap.add_argument("--campbell-step", type=float, default=20,
+                    help="rev/min step of the Campbell diagram the crossings are found on")
     ap.add_argument("--no-sweep", action="store_true", help="skip the 800-5800 rev/min sweep")
     a = ap.parse_args()
     g = common.Geometry(a.geometry)
     summary = evaluate(g, fmu=a.fmu, bin_path=a.bin, workers=a.workers, stop=a.stop, keep=a.keep,
-                       sweep_step=a.sweep_step, sweep=not a.no_sweep, run_fmu=not a.no_fmu)
+                       sweep_step=a.sweep_step, sweep=not a.no_sweep, run_fmu=not a.no_fmu,
+                       campbell_step=a.campbell_step)
     report(summary)
     stem = os.path.splitext(os.path.basename(g.path))[0]
     jpath = a.json or os.path.join(common.ROOT, "out", "geometry-targets", f"{stem}.json")

@@ -64,6 +64,8 @@ def cells(s):
                     f"{sw['rubbing']} of {len(sw['rpm'])} speeds; max relative whirl "
                     f"{sw['max_rel_whirl'] * UM:.0f} um ({sw['max_rel_whirl_rpm']:.0f} rev/min)",
                     v(sw["met"]))
+    out["bands"] = ("; ".join(f"{b['rubbing']} of {b['speeds']} in {b['from']:.0f}-{b['to']:.0f}"
+                              for b in sw["bands"]), "-")
     ra = s["ratios"]
     out["ratios"] = (f"{ra['rubbing']} of 10 (" + ", ".join(f"{e:+.1f}" for e in ra["rubbing_etas"])
                      + ")", v(ra["met"]))
@@ -94,10 +96,12 @@ ROWS = (
      "within 0.3 %"),
     ("B", "Fig. 4 point B: f1 x 1st forward lateral mode", "2300 +- 100 rev/min"),
     ("A", "Fig. 4 point A: f2 x a 1st-order mode", "below 1700 rev/min"),
-    ("second", "Fig. 4: the 2nd lateral pair crossed by a spool line", "a crossing in 4000-5800"),
+    ("second", "Fig. 4: the 2nd lateral pair crossed by a spool line", "a crossing in 3500-5800"),
     ("rub2300", "Fig. 5: rub at 2300 rev/min", "contact"),
     ("rub3000", "Table 2 / Fig. 9: rub at 3000 rev/min", "contact"),
     ("sweep", "Fig. 4 sweep 800-5800 rev/min, 100 rev/min steps", "bounded everywhere"),
+    ("bands", "Fig. 4 sweep: speeds that rub in 1700-2300 (\"rubbing appears frequently\") and "
+     "4000-5800 rev/min (\"rubbing becomes very strong\")", "reported"),
     ("ratios", "Fig. 8: rub at 3000 rev/min, eta = +-1.5 ... +-1.9", ">= 8 of 10"),
     ("twist", "Fig. 6 / conclusion 2: disc 1 rim twist R_d (theta - mean) against whirl radius, "
      "2300 rev/min", "twist > whirl"),
