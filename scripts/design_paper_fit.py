@@ -110,6 +110,32 @@ DESIGN = {
     # the damper bounds the full annular rub; b2-b4 are fitted.
     "fixed_bearings": ("b1",),
     "fit": True,
+    # The trade-offs, with the numbers of `scripts/design_paper_fit.py --variant NAME` (modal
+    # targets) and `scripts/geometry_targets.py out/design/NAME.json` (FMU targets).
+    "tradeoffs": [
+        "Plausibility kept short of the target: discs 3 and 4 keep the polar inertias of the "
+        "first paper-fit design (Ip 0.0602 and 0.142 kg m2), so at the largest radius the casing "
+        "allows (the rim radius 0.2331 m) their gyration ratios are 0.86 and 0.96, above the "
+        "0.8 of a bladed disc (a thin ring has 1.0; both pass the loader's bounds). At g = 0.8 "
+        "(variant hp-discs-0.8: disc 3 1.733 kg with the same Ip, disc 4 2.86 kg with Ip "
+        "0.0995 kg m2) the weaker counter-rotating gyroscopics of disc 4 move point B to "
+        "2409 rev/min (target 2300 +- 100) even with b3 fitted to 2.2e8 N/m; keeping disc 4's "
+        "Ip at g = 0.8 takes 4.08 kg (variant heavy-disc4), whose first lateral pair cannot "
+        "reach Table 1 with any bearing stiffness.",
+        "b1 is held at 4.59e6 N/m: it carries the rub disc's damper, which bounds the full "
+        "annular rub at 3000-3300 rev/min. Fitted with the others (variant free-b1) it stiffens "
+        "to 1.34e7 N/m; Table 1 and point B hold (0.101 %, 2310 rev/min), but the FMU refuses "
+        "steps (runaway) at 3000-3300, 3700, 5700 and 5800 rev/min and only 4 of the 10 Fig. 8 "
+        "ratios rub.",
+        "Disc 2 (LP turbine) is a slender drum (R_o 0.05 m, 0.29 m wide, Ip = 0.073 Id): "
+        "point B needs weak LP gyroscopics; docs/paper-fit-geometry-results.md gives the "
+        "variant disc2-quarter.",
+        "Walls: the LP sections have od/t 21 (1.0-2.35 mm), realistic for hollow shafts (od/t "
+        "about 10-30); the HP tube od/t 48 (1.0 mm at 47.8 mm) is thinner than usual and kept "
+        "from the first design (variant hp-wall-1.5: 1.5 mm at the same torsion constant); "
+        "the casing 3.0 mm at 466.56 mm bore (od/t 158) is in the range of engine casings "
+        "(od/t about 100-300).",
+    ],
 }
 
 VARIANTS = {}
@@ -425,12 +451,29 @@ def main():
     ap.add_argument("--bin", default=BIN)
     ap.add_argument("--targets", help="scripts/geometry_targets.py's JSON summary of the default, "
                                       "for the file's notes (out/geometry-targets/default-geometry.json)")
+    ap.add_argument("--notes-only", action="store_true",
+                    help="keep data/default-geometry.json's values, rewrite its title and notes")
     a = ap.parse_args()
     if a.list:
         for n, d in VARIANTS.items():
             print(f"{n}: {d['what']}")
         return 0
     model = Model(a.bin, envelope=not a.no_envelope)
+    if a.notes_only:  # rewrite the default's title and notes from the file as it is
+        with open(OUT) as fh:
+            g = json.load(fh)
+        ft, checks = fast_targets(model, g), disc_checks(g)
+        report(DESIGN, g, ft, checks)
+        targets = None
+        if a.targets:
+            with open(a.targets) as fh:
+                targets = json.load(fh)
+        g["title"], g["notes"] = titles(DESIGN, g, ft, checks, targets)
+        with open(OUT, "w") as fh:
+            json.dump(g, fh, indent=1)
+            fh.write("\n")
+        print(f"rewrote the title and notes of {os.path.relpath(OUT, ROOT)}")
+        return 0
     todo = (list(VARIANTS.values()) if a.all_variants
             else [VARIANTS[a.variant]] if a.variant else [DESIGN])
     for design in todo:
@@ -474,8 +517,8 @@ def titles(design, g, ft, checks, targets=None):
     k = {b["name"]: b["kxx_N_per_m"] for b in g["bearings"]}
     notes = [
         "Built by scripts/design_paper_fit.py (rerun it to rebuild this file): the discs from "
-        "their envelopes and gyration ratios, the rotor bearings b1-b4 fitted to Table 1 and "
-        "point B by least squares on `dual-rotor modal`. The paper's numbers are calibration "
+        "their envelopes and gyration ratios, the rotor bearings b2-b4 fitted to Table 1 and "
+        "point B by least squares on `dual-rotor modal` (b1 held). The paper's numbers are calibration "
         "targets: the design is fitted to them. docs/paper-fit-geometry-results.md gives every "
         "target, the trade-offs and the variants tried (scripts/design_paper_fit.py --list).",
         "Designed, not published: the paper gives no geometry, material, disc or bearing values. "
@@ -491,7 +534,7 @@ def titles(design, g, ft, checks, targets=None):
         "Sections: " + "; ".join(secs) + ". The casing bore (466.56 mm) is the rub circle "
         "R_d + c + e of disc 1, so the casing encloses the rub disc at any offset direction; "
         "the casing mounts (b5, b6) and the point-mass variant scale with the casing mass.",
-        f"Bearings fitted: b1 {k['b1']:.3g}, b2 {k['b2']:.3g}, b3 {k['b3']:.3g}, b4 "
+        f"Bearings: b1 {k['b1']:.3g} (held), fitted b2 {k['b2']:.3g}, b3 {k['b3']:.3g}, b4 "
         f"{k['b4']:.3g} N/m; casing mounts {k['b5']:.3g} N/m each. Damping: b1 (next to the rub "
         "disc) 6000 N s/m, the other rotor bearings 100 N s/m; Rayleigh damping ratio 0.02 at "
         "35 and 300 Hz.",

@@ -43,6 +43,10 @@ OUT = ["disc[1].ux", "disc[1].uy", "disc[1].rz", "rub.normal_force", "rub.contac
 CONCLUSION_3_HOLDS = (1.5, 1.6)
 CONCLUSION_3_FAILS = (1.7, 1.8, 1.9)
 POINT_MASS_SMALLER = True
+# docs/paper-reproduction.md (numbers block) and docs/paper-fit-geometry-results.md: the HP
+# compressor disc's peak twist at 2300 rev/min (rad) and the sweep's rubbing speeds per band.
+HP_TWIST_2300 = 1.314e-08
+DOCUMENTED_RUB_COUNTS = {(1700.0, 2300.0): 1, (4000.0, 5800.0): 1}
 
 
 @pytest.fixture(scope="module")
@@ -73,10 +77,14 @@ def test_fig4_point_A_below_1700_rpm(targets):
     assert a is not None and a < 1700, f"point A (f2 x 1st backward) at {num(a, '.0f')} rev/min"
 
 
-def test_fig4_second_lateral_pair_crossed_in_4000_5800_rpm(targets):
+def test_fig4_second_lateral_pair_crossed_in_3500_5800_rpm(targets):
+    """The paper excites its second-order frequency somewhere in 4000-5800 rev/min "with strong
+    rubbing"; the target accepted for the default (issue 19) is a crossing of the second lateral
+    pair (the 2nd lateral mode of either whirl) with its spool line in 3500-5800 rev/min."""
     rz = targets["resonances"]
     xs = [f"{x['line']} x {x['whirl']} 2 at {x['rpm']:.0f}" for x in rz["crossings"] if x["k"] == 2]
-    assert any(4000 <= n <= 5800 for n in rz["second_mode_rpm"]), f"2nd-mode crossings: {xs}"
+    assert gt.SECOND_PAIR == (3500.0, 5800.0)
+    assert any(3500 <= n <= 5800 for n in rz["second_mode_rpm"]), f"2nd-mode crossings: {xs}"
 
 
 # ---------------------------------------------------------------- rub targets
@@ -106,6 +114,20 @@ def test_fig4_sweep_800_5800_rpm_bounded_everywhere(targets):
     assert sw["max_rel_whirl"] < 10 * gt.CLEARANCE, msg
 
 
+def test_fig4_sweep_rubbing_speeds_in_the_papers_bands(targets):
+    """How many of the sweep's 100 rev/min speeds rub in 1700-2300 rev/min (the paper: "rubbing
+    appears frequently") and in 4000-5800 rev/min ("rubbing becomes very strong"): the counts
+    docs/paper-fit-geometry-results.md documents for the default, within one speed (a speed at
+    the margin of contact may tip either way with the integrator's rounding)."""
+    bands = {(b["from"], b["to"]): b for b in targets["sweep"]["bands"]}
+    got = {k: (b["rubbing"], b["speeds"]) for k, b in bands.items()}
+    for band, documented in DOCUMENTED_RUB_COUNTS.items():
+        assert bands[band]["speeds"] == {(1700.0, 2300.0): 7, (4000.0, 5800.0): 19}[band], got
+        assert abs(bands[band]["rubbing"] - documented) <= 1, (
+            f"rubbing speeds in {band[0]:.0f}-{band[1]:.0f} rev/min: {got[band]}, documented "
+            f"{documented}")
+
+
 def test_fig8_rub_at_8_of_the_10_speed_ratios(targets):
     ra = targets["ratios"]
     detail = ", ".join(f"{k}: {100 * c['contact']:.1f} %" if not (c.get("failed") or "error" in c)
@@ -127,12 +149,18 @@ def test_fig6_rim_twist_exceeds_whirl_at_2300_rpm(targets):
 
 def test_fig6_hp_compressor_disc_twists_at_2300_rpm(targets):
     """Fig. 6 shows torsion at the HP compressor disc: driven through the unbalance's
-    lateral-torsional coupling, it is nonzero, with spectral lines."""
+    lateral-torsional coupling, its peak |theta - mean| at 2300 rev/min is the number
+    docs/paper-reproduction.md documents (HP_TWIST_2300, printed there to three figures), within
+    3 %, with its strongest line at f1 + f2."""
     hp = targets["hp_twist_2300"]
     assert "peak" in hp, f"2300 rev/min: {case_text(targets['c2300'])}"
-    msg = (f"disc 3 twist peak |theta - mean| {hp['peak']:.3e} rad, lines "
-           f"{common.lines_text(hp['lines'])}")
-    assert hp["peak"] > 0 and hp["lines"], msg
+    msg = (f"disc 3 twist peak |theta - mean| {hp['peak']:.3e} rad (documented "
+           f"{HP_TWIST_2300:.3e}), lines {common.lines_text(hp['lines'])}")
+    if GEOMETRY.fmu_value is None:
+        assert hp["peak"] == pytest.approx(HP_TWIST_2300, rel=0.03), msg
+    else:
+        assert hp["peak"] > 0, msg
+    assert hp["lines"] and hp["lines"][0]["name"] == "f1+f2", msg
 
 
 # ---------------------------------------------------------------- Fig. 7, conclusion 3
