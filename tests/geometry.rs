@@ -90,7 +90,10 @@ fn nan_like_and_bad_material_values() {
     let m = message(edit(|v| v["materials"]["steel"]["nu"] = 0.7.into()));
     assert!(m.contains("materials.steel.nu") && m.contains("0.7"), "{m}");
     let m = message(edit(|v| v["lp"]["material"] = "unobtainium".into()));
-    assert!(m.contains("lp.material") && m.contains("unobtainium"), "{m}");
+    assert!(
+        m.contains("lp.material") && m.contains("unobtainium"),
+        "{m}"
+    );
 }
 
 #[test]
