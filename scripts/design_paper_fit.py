@@ -127,9 +127,11 @@ DESIGN = {
         "to 1.34e7 N/m; Table 1 and point B hold (0.101 %, 2310 rev/min), but the FMU refuses "
         "steps (runaway) at 3000-3300, 3700, 5700 and 5800 rev/min and only 4 of the 10 Fig. 8 "
         "ratios rub.",
-        "Disc 2 (LP turbine) is a slender drum (R_o 0.05 m, 0.29 m wide, Ip = 0.073 Id): "
-        "point B needs weak LP gyroscopics; docs/paper-fit-geometry-results.md gives the "
-        "variant disc2-quarter.",
+        "Disc 2 (LP turbine) is a slender drum (R_o 0.05 m, 0.29 m wide, Ip = 0.073 Id), kept "
+        "from the first design, where a disc-like LP turbine moved point B out of its window. "
+        "On this design the variant disc2-quarter (R_o 0.06 m, g 0.71, Ip = 0.25 Id) meets the "
+        "modal targets too (Table 1 0.101 %, point B 2336 rev/min); its rub targets are not "
+        "measured.",
         "Walls: the LP sections have od/t 21 (1.0-2.35 mm), realistic for hollow shafts (od/t "
         "about 10-30); the HP tube od/t 48 (1.0 mm at 47.8 mm) is thinner than usual and kept "
         "from the first design (variant hp-wall-1.5: 1.5 mm at the same torsion constant); "
