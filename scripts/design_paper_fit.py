@@ -17,12 +17,12 @@ Ip / 2 only for a zero-width plate). Every disc is checked against the bounds th
 (Ip <= 2 Id, Ip <= m R_o^2, m <= rho pi R_o^2 w) and against the plausibility limits of this design
 (g <= 0.8 for a bladed disc, R_o inside the casing bore).
 
-The four rotor bearing stiffnesses (b1 ... b4) are then fitted to Table 1 of Ma et al. 2018 by
-scipy's least squares on `dual-rotor modal` (the undamped frequencies, as Table 1 is compared),
-together with point B (the LP line f1 crossing the 1st forward lateral mode at eta = -1.7, from
-the damped `dual-rotor modal` at that speed, as in the Campbell diagram) at 2300 rev/min, and a
-weak pull towards the starting stiffnesses (the four bearings are more than the two lateral
-targets need). These are calibration targets: the design is fitted to them.
+The rotor bearing stiffnesses b2, b3 and b4 are then fitted (b1, which carries the rub disc's
+damper, is held; a variant fits it too) to Table 1 of Ma et al. 2018 by scipy's least squares on
+`dual-rotor modal` (the undamped frequencies of the two lateral pairs, as Table 1 is compared),
+together with point B at 2300 rev/min (the 1st forward lateral mode at that speed, eta = -1.7,
+on the LP line f1, from the damped `dual-rotor modal` as in the Campbell diagram), and a weak
+pull towards the starting stiffnesses (three bearings are more than the targets need). These are calibration targets: the design is fitted to them.
 
 After the fit the script prints the fast targets (Table 1, points A and B, the crossings of the
 second lateral pair, from `dual-rotor modal` at single speeds); the FMU-based rub targets are
@@ -70,7 +70,7 @@ BORE_RADIUS = R_DISC + CLEARANCE + OFFSET
 # Rotor damping and casing mounts (kept from the first paper-fit design): b1 next to the rub disc
 # 6000 N s/m, the other rotor bearings 100 N s/m; the casing mounts per kg of casing tube (so the
 # mount frequency does not depend on the casing wall), Rayleigh damping 0.02 at 35 and 300 Hz.
-MOUNT_K_PER_KG = 230973467.59975943 / 41.688198123817635 / 2 * 2  # each of b5, b6, N/m per kg
+MOUNT_K_PER_KG = 230973467.59975943 / 41.688198123817635  # each of b5, b6, N/m per kg
 MOUNT_C_PER_KG = 1910.074576271144 / 41.688198123817635
 POINT_MASS_K_PER_KG = 227724995.63598195 / 41.688198123817635
 POINT_MASS_C_PER_KG = 3820.149152542288 / 41.688198123817635
