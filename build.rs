@@ -8,6 +8,10 @@
 // The library compiles these files too, and its build reports their lints: do not report them
 // twice (or with the build script's narrower use, as dead code) here.
 #[allow(dead_code, clippy::all)]
+#[path = "src/model/bounds.rs"]
+mod bounds;
+
+#[allow(dead_code, clippy::all)]
 #[path = "src/model/geometry.rs"]
 mod geometry;
 
@@ -59,6 +63,7 @@ fn main() {
         "src/vars/table.rs",
         "src/vars/value.rs",
         "src/vars/vr.rs",
+        "src/model/bounds.rs",
         "src/model/geometry.rs",
         "data/default-geometry.json",
         "data/engine-scale-geometry.json",

@@ -307,3 +307,48 @@ fn matrices_writes_the_assembled_system() {
         assert_eq!(err.trim_end().lines().count(), 1, "{err}");
     }
 }
+
+#[test]
+fn a_geometry_with_a_disc_that_cannot_exist_exits_2_naming_disc_bound_and_value() {
+    // The engine-scale geometry with disc 2's outer radius below its gyration radius
+    // sqrt(Ip / m): Ip > m R_o^2. Every command that loads a geometry refuses it.
+    use dual_rotor_casing::model::Geometry;
+    let dir = std::env::temp_dir().join(format!("dual-rotor-cli-bounds-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut g = Geometry::engine_scale();
+    let d = &mut g.discs[1];
+    let r_o = 0.5 * (d.ip_kg_m2 / d.mass_kg).sqrt();
+    d.outer_radius_m = r_o;
+    let ip = d.ip_kg_m2;
+    let path = dir.join("impossible.json");
+    std::fs::write(&path, g.to_json()).unwrap();
+    let p = path.to_str().unwrap();
+    for args in [
+        vec!["modal", "--geometry", p],
+        vec![
+            "response",
+            "--lp-rpm",
+            "3000",
+            "--eta",
+            "-1.7",
+            "--geometry",
+            p,
+        ],
+        vec!["matrices", "--out", dir.to_str().unwrap(), "--geometry", p],
+    ] {
+        let (code, out, err) = run(&args);
+        assert_eq!(code, 2, "{args:?}: {out}");
+        assert!(out.is_empty(), "{args:?}: {out}");
+        for needle in [
+            "dual-rotor: error: ",
+            "disc 2",
+            "LP turbine",
+            "Ip <= m R_o^2",
+            &format!("Ip = {ip} kg m^2"),
+            &format!("R_o = {r_o} m"),
+        ] {
+            assert!(err.contains(needle), "{args:?}: `{needle}` not in {err}");
+        }
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}

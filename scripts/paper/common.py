@@ -80,6 +80,8 @@ class Geometry:
             self.path = os.path.abspath(path)
             self.fmu_value = self.path
             self.name = os.path.basename(self.path)
+        if self.fmu_value is not None:
+            check_geometry(self.path)
         with open(self.path) as fh:
             self.data = json.load(fh)
         self.cli = [] if self.fmu_value is None else ["--geometry", self.path]
@@ -87,6 +89,23 @@ class Geometry:
 
     def start_values(self):
         return {} if self.fmu_value is None else {"model.geometry": self.fmu_value}
+
+
+def check_geometry(path, bin_path=BIN):
+    """Refuse (SystemExit with the loader's message) a geometry file the model's own loader
+    refuses: a field out of range, or a body that cannot exist (a disc beyond its physical
+    bounds, a rub radius other than the rub disc's outer radius, a casing bore that does not
+    enclose the rub disc; src/model/bounds.rs). The file goes through `dual-rotor modal
+    --geometry FILE --modes 1`, so Python never reads a geometry the FMU and the tool would
+    refuse."""
+    import subprocess
+    if not os.path.exists(bin_path):
+        raise SystemExit(f"{bin_path}: not built (cargo build --release --bin dual-rotor); "
+                         "it checks the geometry file")
+    r = subprocess.run([bin_path, "modal", "--geometry", path, "--modes", "1"],
+                       capture_output=True, text=True)
+    if r.returncode != 0:
+        raise SystemExit(f"geometry {path}: {r.stderr.strip()}")
 
 
 def geometry(a):

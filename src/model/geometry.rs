@@ -15,6 +15,8 @@ use std::path::Path;
 
 use serde::{Deserialize, Serialize};
 
+pub use super::bounds::BoundsError;
+
 /// The three structures of the model.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -271,6 +273,9 @@ pub enum GeometryError {
         value: String,
         reason: String,
     },
+    /// Valid values that describe a body that cannot exist (`super::bounds`); boxed, as it
+    /// carries the disc's name and the values compared.
+    Bounds(Box<BoundsError>),
 }
 
 impl fmt::Display for GeometryError {
@@ -287,6 +292,7 @@ impl fmt::Display for GeometryError {
             } => {
                 write!(f, "geometry field `{field}` = {value}: {reason}")
             }
+            GeometryError::Bounds(b) => write!(f, "geometry: {b}"),
         }
     }
 }
@@ -437,7 +443,9 @@ impl Geometry {
         z
     }
 
-    /// Check every value and cross-reference; the error names the field and the value.
+    /// Check every value and cross-reference; the error names the field and the value. Then
+    /// the physical bounds of `super::bounds`: discs that can exist in their envelopes, the rub
+    /// radius at the rub disc's rim, a casing bore that encloses the rub disc.
     pub fn validate(&self) -> Result<(), GeometryError> {
         for (name, m) in &self.materials {
             let f = |k: &str| format!("materials.{name}.{k}");
@@ -655,7 +663,7 @@ impl Geometry {
                 r.friction_regularisation_m_per_s,
             )?;
         }
-        Ok(())
+        super::bounds::check(self).map_err(|e| GeometryError::Bounds(Box::new(e)))
     }
 
     fn check_node(&self, field: &str, s: Structure, node: usize) -> Result<(), GeometryError> {

@@ -7,6 +7,7 @@
 mod api;
 mod divergence;
 mod fuzz_corpus;
+mod geometry_bounds;
 mod import;
 mod model_description;
 mod proptest_api;
