@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="DualRotorCasing" guid="{53f4198e-051a-ffa6-0926-5efae7ef63df}" description="Rub-impact dynamics of a dual-rotor aero-engine (LP and HP Timoshenko-beam rotors on bearings) with its casing: spool speeds and disc unbalances in; node, disc, bearing and rub responses out" generationTool="DualRotorCasing build.rs" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="DualRotorCasing" guid="{0d84a44f-f26c-7a24-be8f-bf7d05c1cf7b}" description="Rub-impact dynamics of a dual-rotor aero-engine (LP and HP Timoshenko-beam rotors on bearings) with its casing: spool speeds and disc unbalances in; node, disc, bearing and rub responses out" generationTool="DualRotorCasing build.rs" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="DualRotorCasing" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -146,11 +146,11 @@
     </ScalarVariable>
     <!-- Index 18 -->
     <ScalarVariable name="bearing[1].kxx" valueReference="410" description="stiffness of bearing 1 (b1) in x" causality="parameter" variability="fixed">
-      <Real unit="N/m" min="1000.0" max="10000000000.0" start="4588368.334521473"/>
+      <Real unit="N/m" min="1000.0" max="10000000000.0" start="4588000.0"/>
     </ScalarVariable>
     <!-- Index 19 -->
     <ScalarVariable name="bearing[1].kyy" valueReference="411" description="stiffness of bearing 1 (b1) in y" causality="parameter" variability="fixed">
-      <Real unit="N/m" min="1000.0" max="10000000000.0" start="4588368.334521473"/>
+      <Real unit="N/m" min="1000.0" max="10000000000.0" start="4588000.0"/>
     </ScalarVariable>
     <!-- Index 20 -->
     <ScalarVariable name="bearing[1].cxx" valueReference="412" description="damping of bearing 1 (b1) in x" causality="parameter" variability="fixed">
@@ -162,11 +162,11 @@
     </ScalarVariable>
     <!-- Index 22 -->
     <ScalarVariable name="bearing[2].kxx" valueReference="420" description="stiffness of bearing 2 (b2) in x" causality="parameter" variability="fixed">
-      <Real unit="N/m" min="1000.0" max="10000000000.0" start="1014697.9330510488"/>
+      <Real unit="N/m" min="1000.0" max="10000000000.0" start="2797579.626970698"/>
     </ScalarVariable>
     <!-- Index 23 -->
     <ScalarVariable name="bearing[2].kyy" valueReference="421" description="stiffness of bearing 2 (b2) in y" causality="parameter" variability="fixed">
-      <Real unit="N/m" min="1000.0" max="10000000000.0" start="1014697.9330510488"/>
+      <Real unit="N/m" min="1000.0" max="10000000000.0" start="2797579.626970698"/>
     </ScalarVariable>
     <!-- Index 24 -->
     <ScalarVariable name="bearing[2].cxx" valueReference="422" description="damping of bearing 2 (b2) in x" causality="parameter" variability="fixed">
@@ -178,11 +178,11 @@
     </ScalarVariable>
     <!-- Index 26 -->
     <ScalarVariable name="bearing[3].kxx" valueReference="430" description="stiffness of bearing 3 (b3) in x" causality="parameter" variability="fixed">
-      <Real unit="N/m" min="1000.0" max="10000000000.0" start="6930381.94615528"/>
+      <Real unit="N/m" min="1000.0" max="10000000000.0" start="54683657.485757805"/>
     </ScalarVariable>
     <!-- Index 27 -->
     <ScalarVariable name="bearing[3].kyy" valueReference="431" description="stiffness of bearing 3 (b3) in y" causality="parameter" variability="fixed">
-      <Real unit="N/m" min="1000.0" max="10000000000.0" start="6930381.94615528"/>
+      <Real unit="N/m" min="1000.0" max="10000000000.0" start="54683657.485757805"/>
     </ScalarVariable>
     <!-- Index 28 -->
     <ScalarVariable name="bearing[3].cxx" valueReference="432" description="damping of bearing 3 (b3) in x" causality="parameter" variability="fixed">
@@ -194,11 +194,11 @@
     </ScalarVariable>
     <!-- Index 30 -->
     <ScalarVariable name="bearing[4].kxx" valueReference="440" description="stiffness of bearing 4 (b4) in x" causality="parameter" variability="fixed">
-      <Real unit="N/m" min="1000.0" max="10000000000.0" start="3061175.185595466"/>
+      <Real unit="N/m" min="1000.0" max="10000000000.0" start="3616418.729769266"/>
     </ScalarVariable>
     <!-- Index 31 -->
     <ScalarVariable name="bearing[4].kyy" valueReference="441" description="stiffness of bearing 4 (b4) in y" causality="parameter" variability="fixed">
-      <Real unit="N/m" min="1000.0" max="10000000000.0" start="3061175.185595466"/>
+      <Real unit="N/m" min="1000.0" max="10000000000.0" start="3616418.729769266"/>
     </ScalarVariable>
     <!-- Index 32 -->
     <ScalarVariable name="bearing[4].cxx" valueReference="442" description="damping of bearing 4 (b4) in x" causality="parameter" variability="fixed">
@@ -210,35 +210,35 @@
     </ScalarVariable>
     <!-- Index 34 -->
     <ScalarVariable name="bearing[5].kxx" valueReference="450" description="stiffness of bearing 5 (b5) in x" causality="parameter" variability="fixed">
-      <Real unit="N/m" min="1000.0" max="10000000000.0" start="230973467.59975943"/>
+      <Real unit="N/m" min="1000.0" max="10000000000.0" start="230973467.5997649"/>
     </ScalarVariable>
     <!-- Index 35 -->
     <ScalarVariable name="bearing[5].kyy" valueReference="451" description="stiffness of bearing 5 (b5) in y" causality="parameter" variability="fixed">
-      <Real unit="N/m" min="1000.0" max="10000000000.0" start="230973467.59975943"/>
+      <Real unit="N/m" min="1000.0" max="10000000000.0" start="230973467.5997649"/>
     </ScalarVariable>
     <!-- Index 36 -->
     <ScalarVariable name="bearing[5].cxx" valueReference="452" description="damping of bearing 5 (b5) in x" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" min="0.0" max="1000000.0" start="1910.074576271144"/>
+      <Real unit="N.s/m" min="0.0" max="1000000.0" start="1910.074576271189"/>
     </ScalarVariable>
     <!-- Index 37 -->
     <ScalarVariable name="bearing[5].cyy" valueReference="453" description="damping of bearing 5 (b5) in y" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" min="0.0" max="1000000.0" start="1910.074576271144"/>
+      <Real unit="N.s/m" min="0.0" max="1000000.0" start="1910.074576271189"/>
     </ScalarVariable>
     <!-- Index 38 -->
     <ScalarVariable name="bearing[6].kxx" valueReference="460" description="stiffness of bearing 6 (b6) in x" causality="parameter" variability="fixed">
-      <Real unit="N/m" min="1000.0" max="10000000000.0" start="230973467.59975943"/>
+      <Real unit="N/m" min="1000.0" max="10000000000.0" start="230973467.5997649"/>
     </ScalarVariable>
     <!-- Index 39 -->
     <ScalarVariable name="bearing[6].kyy" valueReference="461" description="stiffness of bearing 6 (b6) in y" causality="parameter" variability="fixed">
-      <Real unit="N/m" min="1000.0" max="10000000000.0" start="230973467.59975943"/>
+      <Real unit="N/m" min="1000.0" max="10000000000.0" start="230973467.5997649"/>
     </ScalarVariable>
     <!-- Index 40 -->
     <ScalarVariable name="bearing[6].cxx" valueReference="462" description="damping of bearing 6 (b6) in x" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" min="0.0" max="1000000.0" start="1910.074576271144"/>
+      <Real unit="N.s/m" min="0.0" max="1000000.0" start="1910.074576271189"/>
     </ScalarVariable>
     <!-- Index 41 -->
     <ScalarVariable name="bearing[6].cyy" valueReference="463" description="damping of bearing 6 (b6) in y" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" min="0.0" max="1000000.0" start="1910.074576271144"/>
+      <Real unit="N.s/m" min="0.0" max="1000000.0" start="1910.074576271189"/>
     </ScalarVariable>
     <!-- Index 42 -->
     <ScalarVariable name="damping.alpha" valueReference="200" description="Rayleigh damping alpha (C += alpha M)" causality="parameter" variability="fixed">
