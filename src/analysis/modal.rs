@@ -35,6 +35,16 @@ const DEGENERATE: f64 = 1e-5;
 /// proportional damping of the highest finite-element modes) and are omitted.
 pub const OVERDAMPED: f64 = 0.99;
 
+/// Largest relative residual `||A u - lambda u|| / (|lambda| ||u||)` accepted for an eigenpair
+/// of the state matrix ([`eigen_residuals`]). Converged pairs of the shipped models stay below
+/// 2e-8 at 3000 rev/min; at rest, where every lateral pair is exactly repeated, the vectors
+/// computed for a repeated pair reach 1.5e-2 (its eigenvalue is accurate, and the labels use
+/// the pair's span).
+/// faer's Schur solver does not report a failure to converge: it leaves zero eigenvalues,
+/// which the rigid-body filter would drop silently, and their residual is the lost mode's
+/// |lambda| / RIGID_BODY_LIMIT, above 1e4 for any mode above 15 Hz.
+pub const EIGEN_RESIDUAL: f64 = 0.1;
+
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum ModeType {
     Lateral,
@@ -109,6 +119,12 @@ pub enum ModalError {
     EigenSolver(String),
     /// A speed is NaN or infinite.
     BadSpeed(f64),
+    /// An eigenpair of the state matrix does not satisfy its equation: the eigenvalue solver
+    /// did not converge.
+    Residual {
+        eigenvalue: c64,
+        residual: f64,
+    },
 }
 
 impl std::fmt::Display for ModalError {
@@ -119,6 +135,16 @@ impl std::fmt::Display for ModalError {
             }
             ModalError::EigenSolver(e) => write!(f, "the eigenvalue solver failed: {e}"),
             ModalError::BadSpeed(v) => write!(f, "speed {v} rad/s is not a finite number"),
+            ModalError::Residual {
+                eigenvalue,
+                residual,
+            } => write!(
+                f,
+                "the eigenvalue solver did not converge: the eigenpair of lambda = {:e} {:+e}i \
+                 has a relative residual |A u - lambda u| / (|lambda| |u|) of {residual:.1e}, above \
+                 {EIGEN_RESIDUAL}",
+                eigenvalue.re, eigenvalue.im
+            ),
         }
     }
 }
@@ -216,6 +242,7 @@ fn eigenpairs(
         (false, false) => -ds[(i - n, j - n)],
     });
     let (s, u) = real_eigen(&a)?;
+    check_eigenpairs(&a, &s, &u)?;
     let back = |j: usize| {
         // phi = L^-T p, real and imaginary parts separately.
         let mut re = Mat::from_fn(n, 1, |i, _| u[(i, j)].re);
@@ -306,6 +333,52 @@ fn real_eigen(a: &Mat<f64>) -> Result<(Vec<c64>, Mat<c64>), ModalError> {
         }
     }
     Ok((lambda, u))
+}
+
+/// The relative residual `||a u - lambda u||_2 / (max(|lambda|, RIGID_BODY_LIMIT) ||u||_2)` of
+/// each eigenpair `(lambda[j], column j of u)` of the real matrix `a` (NaN for a zero vector):
+/// relative to the eigenvalue itself, so that a low mode is held to its own accuracy and a zero
+/// eigenvalue left in place of a true one (|A u| of the order of that one's |lambda|) stands out.
+pub fn eigen_residuals(a: &Mat<f64>, lambda: &[c64], u: &Mat<c64>) -> Vec<f64> {
+    let n = a.nrows();
+    let re = Mat::from_fn(n, u.ncols(), |i, j| u[(i, j)].re);
+    let im = Mat::from_fn(n, u.ncols(), |i, j| u[(i, j)].im);
+    let (are, aim) = (a * &re, a * &im);
+    lambda
+        .iter()
+        .enumerate()
+        .map(|(j, l)| {
+            // (A - lambda) (x + i y) = (A x - a x + b y) + i (A y - a y - b x), lambda = a + i b.
+            let (mut r2, mut u2) = (0.0, 0.0);
+            for i in 0..n {
+                let (x, y) = (re[(i, j)], im[(i, j)]);
+                let rr = are[(i, j)] - l.re * x + l.im * y;
+                let ri = aim[(i, j)] - l.re * y - l.im * x;
+                r2 += rr * rr + ri * ri;
+                u2 += x * x + y * y;
+            }
+            if u2 > 0.0 {
+                r2.sqrt() / (l.norm().max(RIGID_BODY_LIMIT) * u2.sqrt())
+            } else {
+                f64::NAN
+            }
+        })
+        .collect()
+}
+
+/// Every eigenpair of `a` against its equation ([`eigen_residuals`]): the first one whose
+/// residual is above [`EIGEN_RESIDUAL`] or not a number is refused with
+/// [`ModalError::Residual`].
+pub fn check_eigenpairs(a: &Mat<f64>, lambda: &[c64], u: &Mat<c64>) -> Result<(), ModalError> {
+    for (&eigenvalue, residual) in lambda.iter().zip(eigen_residuals(a, lambda, u)) {
+        if !(residual <= EIGEN_RESIDUAL) {
+            return Err(ModalError::Residual {
+                eigenvalue,
+                residual,
+            });
+        }
+    }
+    Ok(())
 }
 
 /// With free-free torsion, the map `q = T r` onto the displacements whose torsion is
@@ -508,6 +581,85 @@ impl Partition {
             energy_share,
             torsion_share,
             shape,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A non-normal 6 x 6 matrix with real and complex eigenvalues.
+    fn matrix() -> Mat<f64> {
+        Mat::from_fn(6, 6, |i, j| {
+            let x = (1 + i * 7 + j * 3) as f64;
+            (x * 0.37).sin() + if i == j { i as f64 } else { 0.0 }
+        })
+    }
+
+    #[test]
+    fn converged_eigenpairs_pass_the_residual_check() {
+        let a = matrix();
+        let (l, u) = real_eigen(&a).unwrap();
+        assert!(l.iter().any(|l| l.im != 0.0), "{l:?}");
+        let worst = eigen_residuals(&a, &l, &u).into_iter().fold(0.0, f64::max);
+        assert!(worst < 1e-12, "{worst:e}");
+        assert_eq!(check_eigenpairs(&a, &l, &u), Ok(()));
+        // The shipped models' state matrices, at rest (repeated pairs) and at 3000 rev/min.
+        let engine = crate::model::Geometry::from_json(include_str!(
+            "../../data/engine-scale-geometry.json"
+        ))
+        .unwrap();
+        let engine = Model::build(&engine, crate::model::ModelOptions::from_geometry(&engine))
+            .unwrap();
+        for model in [Model::default_model(), engine] {
+            for rpm in [0.0, 3000.0] {
+                if let Err(e) = modes(&model, Speeds::from_rpm_ratio(rpm, -1.7)) {
+                    panic!("{rpm} rev/min: {e}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn a_wrong_eigenpair_is_refused_with_its_residual() {
+        let a = matrix();
+        let (l, u) = real_eigen(&a).unwrap();
+        // What faer's Schur solver leaves when it does not converge: a zero eigenvalue.
+        let mut zero = l.clone();
+        zero[2] = c64::new(0.0, 0.0);
+        let Err(ModalError::Residual {
+            eigenvalue,
+            residual,
+        }) = check_eigenpairs(&a, &zero, &u)
+        else {
+            panic!("a zero eigenvalue passed the check")
+        };
+        assert_eq!(eigenvalue, zero[2]);
+        // The residual of (0, u) is |lambda| |u| / (RIGID_BODY_LIMIT |u|).
+        let expected = l[2].norm() / RIGID_BODY_LIMIT;
+        assert!((residual - expected).abs() < 1e-12 * expected, "{residual}");
+        let e = check_eigenpairs(&a, &zero, &u).unwrap_err().to_string();
+        assert!(e.contains("did not converge") && e.contains("residual"), "{e}");
+        // Another eigenvalue's vector, and a zero vector.
+        let mut swapped = u.clone();
+        let mut nothing = u.clone();
+        for i in 0..6 {
+            swapped[(i, 0)] = u[(i, 5)];
+            nothing[(i, 0)] = c64::new(0.0, 0.0);
+        }
+        assert_ne!(l[0], l[5]);
+        for v in [&swapped, &nothing] {
+            assert!(matches!(
+                check_eigenpairs(&a, &l, v),
+                Err(ModalError::Residual { .. })
+            ));
+        }
+        // An eigenvalue 50 % off is refused too; one 1e-6 off is not.
+        for (shift, refused) in [(0.5, true), (1e-6, false)] {
+            let mut near = l.clone();
+            near[0] += c64::new(shift * l[0].norm(), 0.0);
+            assert_eq!(check_eigenpairs(&a, &near, &u).is_err(), refused, "{shift}");
         }
     }
 }
