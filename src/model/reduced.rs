@@ -40,6 +40,10 @@ use super::layout::Dof;
 /// counts as rounding.
 const ROUNDING: f64 = 1e-12;
 
+/// Largest relative residual `||S y - lambda y|| / (||S||_F ||y||)` accepted for an eigenpair
+/// of the scaled interior problem; a converged solver leaves about `n eps`.
+pub const EIGEN_RESIDUAL: f64 = 1e-9;
+
 /// Why a model cannot be reduced.
 #[derive(Debug, Clone, PartialEq)]
 pub enum ReductionError {
@@ -53,6 +57,12 @@ pub enum ReductionError {
     MassNotDefinite { interior: usize },
     /// The eigen-decomposition of the interior failed.
     Eigen { interior: usize },
+    /// An eigenpair of the interior does not satisfy its equation.
+    Residual {
+        interior: usize,
+        eigenvalue: f64,
+        residual: f64,
+    },
 }
 
 impl fmt::Display for ReductionError {
@@ -79,6 +89,16 @@ impl fmt::Display for ReductionError {
             ReductionError::Eigen { interior } => write!(
                 f,
                 "the eigen-decomposition of the {interior} interior DOFs failed"
+            ),
+            ReductionError::Residual {
+                interior,
+                eigenvalue,
+                residual,
+            } => write!(
+                f,
+                "the eigen-decomposition of the {interior} interior DOFs did not converge: the \
+                 eigenpair of lambda = {eigenvalue:e} has a relative residual \
+                 |S y - lambda y| / (|S| |y|) of {residual:.1e}, above {EIGEN_RESIDUAL:e}"
             ),
         }
     }
@@ -108,6 +128,9 @@ pub struct Reduction {
     psi: Mat<f64>,
     /// The reduced coordinate of each free DOF kept physical.
     coordinate_of: Vec<Option<usize>>,
+    /// `max_i |T_ij|` for each reduced coordinate j: what a unit of it moves a free DOF at
+    /// most (1 for a boundary DOF; 1 / sqrt(kg) for a mass-normalised mode).
+    reach: Vec<f64>,
 }
 
 /// The DOFs the reduced model keeps physical: every disc's ux, uy, rz (the unbalance
@@ -118,7 +141,7 @@ pub struct Reduction {
 /// The bearings' ends are kept because their dampers are lumped: in the default geometry's
 /// Table 2 case (b1 carries 6000 N s/m), leaving them to the fixed-interface modes takes more
 /// than 100 of the 155 interior modes to bring the rub's spectrum lines within 0.5 % of the
-/// full model; with them on the boundary, 20 modes do (24 bring them within 0.1 %). The
+/// full model; with them on the boundary, 20 modes do (24 bring them within 0.11 %). The
 /// interior then falls apart into the structures' interiors, whose modes are found one
 /// structure at a time: each mode stays in its structure and the reduced matrices sparse.
 pub fn boundary_dofs(model: &Model) -> Vec<usize> {
@@ -227,6 +250,9 @@ pub fn reduce(
     // The Rayleigh quotients: accurate to the rounding of each eigenvalue, whereas an
     // eigen-solver's eigenvalues carry that of the largest.
     let frequencies = (nb..nr).map(|a| k[(a, a)].max(0.0).sqrt()).collect();
+    let reach = (0..nr)
+        .map(|j| t.col_as_slice(j).iter().fold(0.0, |m: f64, x| m.max(x.abs())))
+        .collect();
     Ok(Reduction {
         boundary: boundary.to_vec(),
         interior,
@@ -242,6 +268,7 @@ pub fn reduce(
         coordinate_of: (0..n)
             .map(|i| boundary.iter().position(|&b| b == i))
             .collect(),
+        reach,
     })
 }
 
@@ -360,10 +387,51 @@ fn pencil_eigen(
     let eig = s
         .self_adjoint_eigen(Side::Lower)
         .map_err(|_| ReductionError::Eigen { interior })?;
-    let vals = (0..n).map(|j| eig.S().column_vector()[j]).collect();
+    let vals: Vec<f64> = (0..n).map(|j| eig.S().column_vector()[j]).collect();
     let mut vecs = eig.U().to_owned();
+    check_eigenpairs(&s, &vals, &vecs).map_err(|(eigenvalue, residual)| {
+        ReductionError::Residual {
+            interior,
+            eigenvalue,
+            residual,
+        }
+    })?;
     l.transpose().solve_upper_triangular_in_place(vecs.as_mut());
     Ok((vals, vecs))
+}
+
+/// The relative residual `||S y - lambda y||_2 / (||S||_F ||y||_2)` of each eigenpair
+/// `(vals[j], column j of vecs)` of the symmetric S (NaN for a zero vector).
+fn eigen_residuals(s: &Mat<f64>, vals: &[f64], vecs: &Mat<f64>) -> Vec<f64> {
+    let sy = s * vecs;
+    let norm = s.norm_l2();
+    vals.iter()
+        .enumerate()
+        .map(|(j, &l)| {
+            let (mut r2, mut y2) = (0.0, 0.0);
+            for i in 0..s.nrows() {
+                let y = vecs[(i, j)];
+                r2 += (sy[(i, j)] - l * y).powi(2);
+                y2 += y * y;
+            }
+            if y2 > 0.0 {
+                r2.sqrt() / (norm * y2.sqrt())
+            } else {
+                f64::NAN
+            }
+        })
+        .collect()
+}
+
+/// Every eigenpair against its equation ([`eigen_residuals`]): the eigenvalue and residual of
+/// the first one above [`EIGEN_RESIDUAL`] (or not a number), if any.
+fn check_eigenpairs(s: &Mat<f64>, vals: &[f64], vecs: &Mat<f64>) -> Result<(), (f64, f64)> {
+    for (&l, r) in vals.iter().zip(eigen_residuals(s, vals, vecs)) {
+        if !(r <= EIGEN_RESIDUAL) {
+            return Err((l, r));
+        }
+    }
+    Ok(())
 }
 
 impl Reduction {
@@ -409,6 +477,13 @@ impl Reduction {
             q.push((0..rel.len()).map(|r| self.modal[(j, r)] * rel[r]).sum());
         }
         q
+    }
+
+    /// A bound on the largest physical displacement `max_i |(T q)_i|` of reduced coordinates
+    /// q, `sum_j max_i |T_ij| |q_j|`, in n_r operations (the modal coordinates are in
+    /// m sqrt(kg), the boundary ones in m or rad, and `u = T q` costs n n_r).
+    pub fn displacement_bound(&self, q: &[f64]) -> f64 {
+        q.iter().zip(&self.reach).map(|(q, c)| q.abs() * c).sum()
     }
 
     /// `out = T q` (no allocation).
@@ -638,5 +713,57 @@ mod tests {
             reduce(&model, &[0, 0], 1),
             Err(ReductionError::BadBoundary { dof: 0, .. })
         ));
+    }
+
+    #[test]
+    fn the_interior_eigenpairs_are_checked_against_their_equation() {
+        // The scaled interior problem of the default model, solved as in `pencil_eigen`.
+        let model = Model::default_model();
+        let b = boundary_dofs(&model);
+        let interior: Vec<usize> = (0..model.n()).filter(|i| !b.contains(i)).collect();
+        let (k, m) = (
+            block(&model.k, &interior, &interior),
+            block(&model.m, &interior, &interior),
+        );
+        let l = m.llt(Side::Lower).unwrap();
+        let mut x = k.clone();
+        l.L().solve_lower_triangular_in_place(x.as_mut());
+        let mut s = x.transpose().to_owned();
+        l.L().solve_lower_triangular_in_place(s.as_mut());
+        let s = Mat::from_fn(s.nrows(), s.ncols(), |i, j| 0.5 * (s[(i, j)] + s[(j, i)]));
+        let eig = s.self_adjoint_eigen(Side::Lower).unwrap();
+        let vals: Vec<f64> = (0..s.nrows()).map(|j| eig.S().column_vector()[j]).collect();
+        let vecs = eig.U().to_owned();
+        let worst = eigen_residuals(&s, &vals, &vecs)
+            .into_iter()
+            .fold(0.0, f64::max);
+        assert!(worst < 1e-13, "{worst:e}");
+        assert_eq!(check_eigenpairs(&s, &vals, &vecs), Ok(()));
+        // A zero eigenvalue (what an unconverged solver leaves), another mode's vector, a
+        // zero vector: each refused.
+        let j = vals.len() / 2;
+        let mut zero = vals.clone();
+        zero[j] = 0.0;
+        let (l, r) = check_eigenpairs(&s, &zero, &vecs).unwrap_err();
+        assert_eq!(l, 0.0);
+        assert!((r - vals[j].abs() / s.norm_l2()).abs() < 1e-9 * r, "{r:e}");
+        let last = vals.len() - 1;
+        assert!(vals[last] > 2.0 * vals[j]);
+        let mut swapped = vecs.clone();
+        let mut nothing = vecs.clone();
+        for i in 0..s.nrows() {
+            swapped[(i, j)] = vecs[(i, last)];
+            nothing[(i, j)] = 0.0;
+        }
+        for v in [&swapped, &nothing] {
+            assert!(check_eigenpairs(&s, &vals, v).is_err());
+        }
+        let e = ReductionError::Residual {
+            interior: s.nrows(),
+            eigenvalue: l,
+            residual: r,
+        }
+        .to_string();
+        assert!(e.contains("did not converge") && e.contains("residual"), "{e}");
     }
 }
