@@ -69,6 +69,9 @@ pub struct Simulation {
     reduction: Option<Reduction>,
     /// The full motion recovered from the reduced state, when an output asks for it.
     recovery: RefCell<Recovery>,
+    /// The reduced model's state before the step being taken, to put back when the step's
+    /// physical displacements are beyond the divergence limit (empty for the full model).
+    before: StepState,
     /// The load columns of the stepped system (`T^T B` when reduced).
     b: Mat<f64>,
     rub_dofs: Option<RubDofs>,
@@ -97,6 +100,14 @@ pub struct Simulation {
 
 /// The model's matrices, or the reduced model's, and the load columns as the integrator's
 /// linear system.
+/// Copy u, v, a and p of `from` into `to` (of the same sizes; no allocation).
+fn keep(to: &mut StepState, from: &StepState) {
+    to.u.copy_from(&from.u);
+    to.v.copy_from(&from.v);
+    to.a.copy_from(&from.a);
+    to.p.copy_from(&from.p);
+}
+
 fn linear_system<'a>(
     model: &'a Model,
     reduction: Option<&'a Reduction>,
@@ -216,7 +227,12 @@ impl Simulation {
                 alpha: config.hht_alpha,
             },
             refactor_relative: config.refactor_relative,
-            max_displacement: DIVERGED_DISPLACEMENT,
+            // The reduced model checks its physical displacements itself (the modal
+            // coordinates are in m sqrt(kg)); the integrator still refuses a non-finite step.
+            max_displacement: match &reduction {
+                None => DIVERGED_DISPLACEMENT,
+                Some(_) => f64::INFINITY,
+            },
         };
         let mut clamped_discs = Vec::new();
         for (k, d) in model.discs.iter().enumerate() {
@@ -247,9 +263,14 @@ impl Simulation {
             Some(_) => Recovery::new(model.n()),
             None => Recovery::default(),
         });
+        let before = match &reduction {
+            Some(_) => StepState::rest(n, m_cols),
+            None => StepState::rest(0, 0),
+        };
         let mut sim = Simulation {
             reduction,
             recovery,
+            before,
             b,
             rub_dofs,
             rub,
@@ -444,6 +465,9 @@ impl Simulation {
             }
             [None, None] => &mut [],
         };
+        if self.reduction.is_some() {
+            keep(&mut self.before, &self.state.x);
+        }
         self.integrator
             .step(
                 &linear_system(&self.model, self.reduction.as_ref(), &self.b),
@@ -452,7 +476,19 @@ impl Simulation {
                 elements,
             )
             .map_err(|e| step_error(&self.model, self.reduction.as_ref(), &self.rub.law, e, t1))?;
-        self.recovery.get_mut().stale();
+        let recovery = self.recovery.get_mut();
+        recovery.stale();
+        if let Some(r) = &self.reduction
+            && let Some(max) =
+                recovery.diverged(r, self.state.x.u.col_as_slice(0), DIVERGED_DISPLACEMENT)
+        {
+            keep(&mut self.state.x, &self.before);
+            recovery.stale();
+            return Err(SimError::Diverged {
+                t: t1,
+                max_displacement: max,
+            });
+        }
         self.state.t = t1;
         self.state.phi = phi1;
         self.state.omega = omega1;
@@ -682,7 +718,22 @@ impl Simulation {
         }
         let split = x.len() - CACHE_KEYS;
         let (x, tail) = x.split_at(split);
-        let r = snapshot::restore(x, dims, self.rub.law.disc_radius, self.rub_dofs.is_some())?;
+        // The displacements' range check applies to the physical ones (`T q` when reduced).
+        let reduction = self.reduction.as_ref();
+        let beyond = |q: &[f64]| match reduction {
+            None => q
+                .iter()
+                .position(|v| !(v.abs() <= DIVERGED_DISPLACEMENT))
+                .map(|i| (i, q[i])),
+            Some(r) => reduced::beyond(r, q, DIVERGED_DISPLACEMENT),
+        };
+        let r = snapshot::restore(
+            x,
+            dims,
+            self.rub.law.disc_radius,
+            self.rub_dofs.is_some(),
+            beyond,
+        )?;
         let key = |i: usize| (tail[3 * i], [tail[3 * i + 1], tail[3 * i + 2]]);
         let keys = [key(0), key(1)];
         let lru = tail[6];

@@ -7,6 +7,11 @@
 //! or for all of them (energy, damping power, drive torque), each once per state (a step or a
 //! restore marks them stale).
 //!
+//! The 1 m divergence limit of a step and the range check of a restored state apply to the
+//! physical displacements `T q`, as in the full model, not to the coordinates (the modal ones
+//! are in m sqrt(kg)): a bound `sum_j max_i |T_ij| |q_j|` clears a step in n_r operations, and
+//! only a step beyond it recovers u.
+//!
 //! With the full model (`solver.modes` = 0) the outputs read the integrator's state directly.
 
 use std::cell::RefCell;
@@ -50,6 +55,34 @@ impl Recovery {
     pub fn stale(&mut self) {
         self.fresh = [false; 3];
     }
+
+    /// The largest physical displacement magnitude of the current reduced displacements q if
+    /// some free DOF is beyond `limit` (or not a number): `u = T q` is recovered (and kept as
+    /// the current u) only when the cheap bound exceeds the limit.
+    pub fn diverged(&mut self, r: &Reduction, q: &[f64], limit: f64) -> Option<f64> {
+        if r.displacement_bound(q) <= limit {
+            return None;
+        }
+        r.expand(q, &mut self.x[0]);
+        self.fresh[0] = true;
+        let u = &self.x[0];
+        u.iter()
+            .any(|v| !(v.abs() <= limit))
+            .then(|| u.iter().fold(0.0, |m: f64, v| m.max(v.abs())))
+    }
+}
+
+/// The first free DOF whose physical displacement, in reduced coordinates q, is beyond
+/// `limit` (or not a number), and that displacement: the check of a restored state.
+pub(super) fn beyond(r: &Reduction, q: &[f64], limit: f64) -> Option<(usize, f64)> {
+    if r.displacement_bound(q) <= limit {
+        return None;
+    }
+    let mut u = vec![0.0; r.t.nrows()];
+    r.expand(q, &mut u);
+    u.iter()
+        .position(|v| !(v.abs() <= limit))
+        .map(|i| (i, u[i]))
 }
 
 /// The reduction for `modes` fixed-interface modes, `None` for 0 (the full model).

@@ -78,12 +78,15 @@ pub(super) struct Restored {
 }
 
 /// Check and unpack a [`snapshot`] for n DOFs, m load columns and `discs` discs; the rub disc
-/// radius is the geometry's, `has_rub` whether the model has a rub pair.
+/// radius is the geometry's, `has_rub` whether the model has a rub pair, `beyond` the first
+/// free DOF (and its physical displacement) beyond [`DIVERGED_DISPLACEMENT`] of n stored
+/// displacements.
 pub(super) fn restore(
     x: &[f64],
     (n, m, discs): (usize, usize, usize),
     disc_radius: f64,
     has_rub: bool,
+    beyond: impl Fn(&[f64]) -> Option<(usize, f64)>,
 ) -> Result<Restored, SimError> {
     let want = len(n, m, discs);
     if x.len() != want {
@@ -96,15 +99,11 @@ pub(super) fn restore(
         return Err(SimError::BadState(format!("number {bad} is not finite")));
     }
     // Finite but absurd numbers would make the outputs overflow: displacements as large as a
-    // diverged step's are refused, everything else beyond STATE_LIMIT.
-    let (u0, u1) = (HEAD, HEAD + n);
-    if let Some(bad) = x[u0..u1]
-        .iter()
-        .position(|v| v.abs() > DIVERGED_DISPLACEMENT)
-    {
+    // diverged step's are refused (`beyond` finds the first free DOF beyond
+    // DIVERGED_DISPLACEMENT of the stored coordinates), everything else beyond STATE_LIMIT.
+    if let Some((bad, value)) = beyond(&x[HEAD..HEAD + n]) {
         return Err(SimError::BadState(format!(
-            "displacement {bad} = {:e} m is beyond {DIVERGED_DISPLACEMENT} m",
-            x[u0 + bad]
+            "displacement {bad} = {value:e} m is beyond {DIVERGED_DISPLACEMENT} m"
         )));
     }
     if let Some(bad) = x.iter().position(|v| v.abs() > STATE_LIMIT) {
