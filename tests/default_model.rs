@@ -1,5 +1,6 @@
 //! The default dual-rotor-casing model against the paper (Ma et al. 2018) and against itself:
-//! Table 1 frequencies, the Table 2 rub case, Campbell behaviour and mesh convergence. Claims
+//! Table 1 frequencies (a calibration: the shipped geometries were fitted to them), the Table 2
+//! rub case, Campbell behaviour and mesh convergence. Claims
 //! that hold for both shipped geometries (the default paper-fit one and the engine-scale one)
 //! are checked on both, each with its own design tolerance.
 
@@ -202,21 +203,28 @@ fn co_and_counter_rotation_give_different_diagrams() {
     }
 }
 
+/// What the README states for splitting every element of the default geometry in two: the
+/// first six frequencies change by less than 0.001 % (the largest change this test prints,
+/// 2.6e-6 when it was written, rounded up).
+const MESH_WITHIN: f64 = 1e-5;
+
 #[test]
-fn mesh_refinement_changes_first_six_by_less_than_one_percent() {
+fn mesh_refinement_changes_first_six_by_less_than_the_documented_0_001_percent() {
     let g = Geometry::default_model();
     let coarse = Model::build(&g, ModelOptions::from_geometry(&g)).unwrap();
     let fine_g = g.refined(2);
     let fine = Model::build(&fine_g, ModelOptions::from_geometry(&fine_g)).unwrap();
     assert_eq!(fine.elements.len(), 2 * coarse.elements.len());
+    let mut worst: f64 = 0.0;
     for speed in [0.0, 3000.0] {
         let s = Speeds::from_rpm_ratio(speed, -1.7);
         let a = first_modes(&coarse, s, 6).unwrap();
         let b = first_modes(&fine, s, 6).unwrap();
         for (x, y) in a.iter().zip(&b) {
             let d = rel(x.frequency_hz, y.frequency_hz);
+            worst = worst.max(d);
             assert!(
-                d < 0.01,
+                d < MESH_WITHIN,
                 "{speed} rpm: {} -> {} Hz",
                 x.frequency_hz,
                 y.frequency_hz
@@ -224,6 +232,7 @@ fn mesh_refinement_changes_first_six_by_less_than_one_percent() {
             assert_eq!((x.mode_type, x.structure), (y.mode_type, y.structure));
         }
     }
+    eprintln!("splitting every element in two: largest change of the first six {worst:.2e}");
 }
 
 #[test]

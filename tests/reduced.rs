@@ -16,6 +16,15 @@ use faer::Mat;
 /// The number of fixed-interface modes the documentation recommends for the default geometry.
 const MODES: usize = 24;
 
+/// The accuracy of MODES modes that the README and `solver.modes`'s description state, each the
+/// largest error these tests print, rounded up to the stated figure (measured: 1.02e-3 for the
+/// f2-f1 line, 1.52e-5, 2.89e-4 with rub): the Table 2 case's RMS normal force and disc-1 lines
+/// within 0.11 %, the frequencies below 200 Hz within 0.002 %, the run-up's peak whirl within
+/// 0.03 %.
+const TABLE2_WITHIN: f64 = 1.1e-3;
+const CAMPBELL_WITHIN: f64 = 2e-5;
+const RUN_UP_WITHIN: f64 = 3e-4;
+
 /// LP speed of the Table 2 case (rad/s) and the speed ratio.
 const LP: f64 = 3000.0 * PI / 30.0;
 const ETA: f64 = -1.7;
@@ -76,7 +85,7 @@ fn table2(modes: usize) -> (f64, [f64; 5]) {
 const LINES: [&str; 5] = ["f1", "f2", "f2-f1", "2f1-f2", "f1+f2"];
 
 #[test]
-fn table2_case_within_half_a_percent_of_the_full_model() {
+fn table2_case_within_the_documented_0_11_percent_of_the_full_model() {
     let (rms0, lines0) = table2(0);
     let (rms, lines) = table2(MODES);
     assert!(
@@ -84,7 +93,7 @@ fn table2_case_within_half_a_percent_of_the_full_model() {
         "the Table 2 case rubs: RMS normal force {rms0} N"
     );
     assert!(
-        rel(rms, rms0) < 5e-3,
+        rel(rms, rms0) < TABLE2_WITHIN,
         "RMS normal force {rms} N, full model {rms0} N"
     );
     eprintln!(
@@ -94,7 +103,7 @@ fn table2_case_within_half_a_percent_of_the_full_model() {
     for ((name, a), a0) in LINES.iter().zip(lines).zip(lines0) {
         eprintln!("{name}: {a:e} m, full {a0:e} m, error {:.2e}", rel(a, a0));
         assert!(
-            rel(a, a0) < 5e-3,
+            rel(a, a0) < TABLE2_WITHIN,
             "{name} line of disc 1: {a:e} m, full model {a0:e} m"
         );
     }
@@ -195,7 +204,7 @@ fn run_up(modes: usize, rub: bool) -> (f64, f64) {
 }
 
 #[test]
-fn campbell_frequencies_below_200_hz_within_half_a_percent() {
+fn campbell_frequencies_below_200_hz_within_the_documented_0_002_percent() {
     let model = default_model();
     for rpm in [0.0, 3000.0, 6000.0] {
         let (full, red) = campbell(&model, MODES, rpm);
@@ -210,7 +219,7 @@ fn campbell_frequencies_below_200_hz_within_half_a_percent() {
             let near = red.iter().fold(f64::INFINITY, |b, g| b.min((g - f).abs()));
             worst = worst.max(near / f);
             assert!(
-                near < 5e-3 * f,
+                near < CAMPBELL_WITHIN * f,
                 "{rpm} rev/min: {f} Hz, nearest reduced {near} Hz away ({red:?})"
             );
         }
@@ -222,7 +231,7 @@ fn campbell_frequencies_below_200_hz_within_half_a_percent() {
 }
 
 #[test]
-fn run_up_through_the_first_critical_speed_within_one_percent() {
+fn run_up_through_the_first_critical_speed_within_the_documented_0_03_percent() {
     // Without rub the peak is the first critical speed; with it, the rub near 2900 rev/min.
     for rub in [false, true] {
         let (p0, at0) = run_up(0, rub);
@@ -239,7 +248,7 @@ fn run_up_through_the_first_critical_speed_within_one_percent() {
             );
         }
         assert!(
-            rel(p, p0) < 1e-2,
+            rel(p, p0) < RUN_UP_WITHIN,
             "rub {rub}: peak whirl {p:e} m at {at} rev/min, full model {p0:e} m at {at0}"
         );
     }
@@ -460,4 +469,93 @@ fn a_refused_step_of_the_reduced_model_is_discarded_and_a_saved_state_restores()
         assert_eq!(f.step(k as f64 * h, h), Fmi2Status::Ok);
     }
     assert!(f.get_all(&real_outputs()).iter().all(|x| x.is_finite()));
+}
+
+// ---- The divergence limit and the restore range check on physical displacements -----------
+
+/// The reduced model with 24 modes at rest in the Table 2 case (rub off, no unbalance), and
+/// the fixed-interface mode that moves the model least per unit of its coordinate (the
+/// largest `|T_ij|` over the free DOFs i the smallest): its column j and that largest entry.
+fn quiet_mode() -> (Simulation, usize, f64) {
+    let mut cfg = config(MODES);
+    cfg.rub_enabled = false;
+    let mut inputs = InputValues::from_geometry(&cfg.geometry, [LP, ETA * LP]);
+    inputs.unbalance = vec![0.0; inputs.unbalance.len()];
+    let s = Simulation::new(cfg, 0.0, inputs).unwrap();
+    let r = s.reduction().unwrap();
+    let reach = |j: usize| r.t.col_as_slice(j).iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+    let j = (r.boundary.len()..r.n())
+        .min_by(|&a, &b| reach(a).total_cmp(&reach(b)))
+        .unwrap();
+    let c = reach(j);
+    (s, j, c)
+}
+
+/// `snapshot` with reduced displacement coordinate j set to `q` and velocity coordinate j to
+/// `qd` (n coordinates; u starts at 5, v after it), the pending-restart flag set so that the
+/// next step first restarts the accelerations from them.
+fn with_coordinate(snapshot: &[f64], n: usize, j: usize, q: f64, qd: f64) -> Vec<f64> {
+    let mut x = snapshot.to_vec();
+    x[5 + j] = q;
+    x[5 + n + j] = qd;
+    let flag = x.len() - 7 - 1;
+    x[flag] = 1.0;
+    x
+}
+
+#[test]
+fn a_restored_reduced_state_is_range_checked_on_its_physical_displacements() {
+    let (mut s, j, c) = quiet_mode();
+    let n = s.reduction().unwrap().n();
+    // A mode that moves no DOF by more than c < 1 m per unit of its coordinate: the coordinate
+    // (in m sqrt(kg)) can exceed 1 while every displacement stays below 1 m.
+    assert!(c < 0.5, "the quietest mode moves a DOF by {c} m per unit");
+    let rest = s.snapshot();
+    let inside = with_coordinate(&rest, n, j, 0.9 / c, 0.0);
+    s.restore(&inside).unwrap();
+    let largest = (0..s.model().n())
+        .map(|i| {
+            let (st, node, dof) = s.model().layout.describe_free(i).unwrap();
+            s.node_value(st, node, dof, 0).abs()
+        })
+        .fold(0.0, f64::max);
+    assert!((largest - 0.9).abs() < 1e-12, "{largest} m");
+    // 1.1 m is refused, with the first DOF beyond 1 m and its physical displacement.
+    let beyond = with_coordinate(&rest, n, j, 1.1 / c, 0.0);
+    let e = s.restore(&beyond).unwrap_err().to_string();
+    assert!(e.contains("displacement") && e.contains("beyond 1 m"), "{e}");
+}
+
+#[test]
+fn a_reduced_step_is_discarded_on_its_physical_displacements() {
+    let (mut s, j, c) = quiet_mode();
+    let n = s.reduction().unwrap().n();
+    let rest = s.snapshot();
+    let omega = s.reduction().unwrap().frequencies[j - s.reduction().unwrap().boundary.len()];
+    // At 0.9 m at its turning point (coordinate 0.9 / c > 1 m sqrt(kg)): one short step stays
+    // below 1 m and is taken.
+    s.restore(&with_coordinate(&rest, n, j, 0.9 / c, 0.0)).unwrap();
+    s.advance(1e-5).unwrap();
+    let x = s.snapshot();
+    assert!(x[5 + j] > 1.0, "the coordinate {} m sqrt(kg)", x[5 + j]);
+    // Moving outwards at 0.9 m with the speed of a 2 m oscillation of the mode: the step
+    // that carries it past 1 m is refused, the state left at the last good step.
+    let qd = 2.0 / c * omega;
+    s.restore(&with_coordinate(&rest, n, j, 0.9 / c, qd)).unwrap();
+    let mut t = 0.0;
+    let err = loop {
+        // u and v of the reduced state, 2 n numbers after time, angles and speeds.
+        let before = s.snapshot()[..5 + 2 * n].to_vec();
+        match s.advance(1e-5) {
+            Ok(()) => t += 1e-5,
+            Err(e) => {
+                assert_eq!(s.snapshot()[..5 + 2 * n], before, "a refused step moved the state");
+                break e.to_string();
+            }
+        }
+        assert!(t < 1e-2, "no divergence refused within 10 ms");
+    };
+    assert!(err.contains("diverged"), "{err}");
+    assert_eq!(s.time(), t);
+    eprintln!("mode {j} (reach {c:.3} m per unit, {omega:.0} rad/s): refused after {t} s: {err}");
 }

@@ -131,19 +131,17 @@ fn absurd_values_are_refused_when_set_with_the_range_in_the_message() {
         assert!(f.get_all(&real_outputs()).iter().all(|x| x.is_finite()));
     }
     let f = table2("k1e10 default", &[("rub.stiffness", 1e10)], true);
-    for k in 0..300 {
-        let st = f.step(k as f64 * 1e-3, 1e-3);
-        assert!(f.get_all(&real_outputs()).iter().all(|x| x.is_finite()));
-        if st != Fmi2Status::Ok {
-            assert_eq!(st, Fmi2Status::Discard, "step {k}: {:?}", f.all());
-            assert!(
-                logged(&f.all(), Fmi2Status::Discard, &["diverged"]),
-                "{:?}",
-                f.all()
-            );
-            break;
-        }
-    }
+    let m = f.mark();
+    let (st, t, _) = run_until_refused(&f, 1e-3, 300, std::ptr::null_mut());
+    assert_eq!(st, Fmi2Status::Discard, "{:?}", f.since(m));
+    assert!(
+        logged(&f.since(m), Fmi2Status::Discard, &["diverged"]),
+        "{:?}",
+        f.since(m)
+    );
+    let last = assert_refused_state_is_sane(&f, t, 1e-3);
+    eprintln!("k_r = 1e10 N/m, default geometry: refused from t = {t} s, last good {last} s");
+    assert!(last < 4e-3, "diverged at {last} s, documented within 4 ms");
 }
 
 #[test]
