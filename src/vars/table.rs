@@ -357,7 +357,7 @@ pub fn table(g: &Geometry, sizes: &Sizes) -> Vec<VarSpec> {
         "reduced-order model: the number of fixed-interface modes of a Craig-Bampton model that \
          keeps every disc's ux, uy, rz, the rub casing node's ux, uy and the bearings' ends \
          physical; 0 = the full model (default); more modes than the model's interior DOFs is \
-         an error; 24 reproduces the default geometry's Table 2 rub within 0.1 %"
+         an error; 24 reproduces the default geometry's Table 2 rub within 0.11 %"
             .into(),
     );
     b.push(
