@@ -483,7 +483,11 @@ fn quiet_mode() -> (Simulation, usize, f64) {
     inputs.unbalance = vec![0.0; inputs.unbalance.len()];
     let s = Simulation::new(cfg, 0.0, inputs).unwrap();
     let r = s.reduction().unwrap();
-    let reach = |j: usize| r.t.col_as_slice(j).iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+    let reach = |j: usize| {
+        r.t.col_as_slice(j)
+            .iter()
+            .fold(0.0_f64, |m, x| m.max(x.abs()))
+    };
     let j = (r.boundary.len()..r.n())
         .min_by(|&a, &b| reach(a).total_cmp(&reach(b)))
         .unwrap();
@@ -523,7 +527,10 @@ fn a_restored_reduced_state_is_range_checked_on_its_physical_displacements() {
     // 1.1 m is refused, with the first DOF beyond 1 m and its physical displacement.
     let beyond = with_coordinate(&rest, n, j, 1.1 / c, 0.0);
     let e = s.restore(&beyond).unwrap_err().to_string();
-    assert!(e.contains("displacement") && e.contains("beyond 1 m"), "{e}");
+    assert!(
+        e.contains("displacement") && e.contains("beyond 1 m"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -534,14 +541,16 @@ fn a_reduced_step_is_discarded_on_its_physical_displacements() {
     let omega = s.reduction().unwrap().frequencies[j - s.reduction().unwrap().boundary.len()];
     // At 0.9 m at its turning point (coordinate 0.9 / c > 1 m sqrt(kg)): one short step stays
     // below 1 m and is taken.
-    s.restore(&with_coordinate(&rest, n, j, 0.9 / c, 0.0)).unwrap();
+    s.restore(&with_coordinate(&rest, n, j, 0.9 / c, 0.0))
+        .unwrap();
     s.advance(1e-5).unwrap();
     let x = s.snapshot();
     assert!(x[5 + j] > 1.0, "the coordinate {} m sqrt(kg)", x[5 + j]);
     // Moving outwards at 0.9 m with the speed of a 2 m oscillation of the mode: the step
     // that carries it past 1 m is refused, the state left at the last good step.
     let qd = 2.0 / c * omega;
-    s.restore(&with_coordinate(&rest, n, j, 0.9 / c, qd)).unwrap();
+    s.restore(&with_coordinate(&rest, n, j, 0.9 / c, qd))
+        .unwrap();
     let mut t = 0.0;
     let err = loop {
         // u and v of the reduced state, 2 n numbers after time, angles and speeds.
@@ -549,7 +558,11 @@ fn a_reduced_step_is_discarded_on_its_physical_displacements() {
         match s.advance(1e-5) {
             Ok(()) => t += 1e-5,
             Err(e) => {
-                assert_eq!(s.snapshot()[..5 + 2 * n], before, "a refused step moved the state");
+                assert_eq!(
+                    s.snapshot()[..5 + 2 * n],
+                    before,
+                    "a refused step moved the state"
+                );
                 break e.to_string();
             }
         }

@@ -121,10 +121,7 @@ pub enum ModalError {
     BadSpeed(f64),
     /// An eigenpair of the state matrix does not satisfy its equation: the eigenvalue solver
     /// did not converge.
-    Residual {
-        eigenvalue: c64,
-        residual: f64,
-    },
+    Residual { eigenvalue: c64, residual: f64 },
 }
 
 impl std::fmt::Display for ModalError {
@@ -610,8 +607,8 @@ mod tests {
             "../../data/engine-scale-geometry.json"
         ))
         .unwrap();
-        let engine = Model::build(&engine, crate::model::ModelOptions::from_geometry(&engine))
-            .unwrap();
+        let engine =
+            Model::build(&engine, crate::model::ModelOptions::from_geometry(&engine)).unwrap();
         for model in [Model::default_model(), engine] {
             for rpm in [0.0, 3000.0] {
                 if let Err(e) = modes(&model, Speeds::from_rpm_ratio(rpm, -1.7)) {
@@ -640,7 +637,10 @@ mod tests {
         let expected = l[2].norm() / RIGID_BODY_LIMIT;
         assert!((residual - expected).abs() < 1e-12 * expected, "{residual}");
         let e = check_eigenpairs(&a, &zero, &u).unwrap_err().to_string();
-        assert!(e.contains("did not converge") && e.contains("residual"), "{e}");
+        assert!(
+            e.contains("did not converge") && e.contains("residual"),
+            "{e}"
+        );
         // Another eigenvalue's vector, and a zero vector.
         let mut swapped = u.clone();
         let mut nothing = u.clone();

@@ -251,7 +251,11 @@ pub fn reduce(
     // eigen-solver's eigenvalues carry that of the largest.
     let frequencies = (nb..nr).map(|a| k[(a, a)].max(0.0).sqrt()).collect();
     let reach = (0..nr)
-        .map(|j| t.col_as_slice(j).iter().fold(0.0, |m: f64, x| m.max(x.abs())))
+        .map(|j| {
+            t.col_as_slice(j)
+                .iter()
+                .fold(0.0, |m: f64, x| m.max(x.abs()))
+        })
         .collect();
     Ok(Reduction {
         boundary: boundary.to_vec(),
@@ -764,6 +768,9 @@ mod tests {
             residual: r,
         }
         .to_string();
-        assert!(e.contains("did not converge") && e.contains("residual"), "{e}");
+        assert!(
+            e.contains("did not converge") && e.contains("residual"),
+            "{e}"
+        );
     }
 }
