@@ -368,7 +368,7 @@ pub fn eigen_residuals(a: &Mat<f64>, lambda: &[c64], u: &Mat<c64>) -> Vec<f64> {
 /// [`ModalError::Residual`].
 pub fn check_eigenpairs(a: &Mat<f64>, lambda: &[c64], u: &Mat<c64>) -> Result<(), ModalError> {
     for (&eigenvalue, residual) in lambda.iter().zip(eigen_residuals(a, lambda, u)) {
-        if !(residual <= EIGEN_RESIDUAL) {
+        if residual.is_nan() || residual > EIGEN_RESIDUAL {
             return Err(ModalError::Residual {
                 eigenvalue,
                 residual,

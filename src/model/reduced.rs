@@ -431,7 +431,7 @@ fn eigen_residuals(s: &Mat<f64>, vals: &[f64], vecs: &Mat<f64>) -> Vec<f64> {
 /// the first one above [`EIGEN_RESIDUAL`] (or not a number), if any.
 fn check_eigenpairs(s: &Mat<f64>, vals: &[f64], vecs: &Mat<f64>) -> Result<(), (f64, f64)> {
     for (&l, r) in vals.iter().zip(eigen_residuals(s, vals, vecs)) {
-        if !(r <= EIGEN_RESIDUAL) {
+        if r.is_nan() || r > EIGEN_RESIDUAL {
             return Err((l, r));
         }
     }

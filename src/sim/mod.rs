@@ -723,7 +723,7 @@ impl Simulation {
         let beyond = |q: &[f64]| match reduction {
             None => q
                 .iter()
-                .position(|v| !(v.abs() <= DIVERGED_DISPLACEMENT))
+                .position(|v| v.abs() > DIVERGED_DISPLACEMENT)
                 .map(|i| (i, q[i])),
             Some(r) => reduced::beyond(r, q, DIVERGED_DISPLACEMENT),
         };

@@ -67,7 +67,7 @@ impl Recovery {
         self.fresh[0] = true;
         let u = &self.x[0];
         u.iter()
-            .any(|v| !(v.abs() <= limit))
+            .any(|v| v.is_nan() || v.abs() > limit)
             .then(|| u.iter().fold(0.0, |m: f64, v| m.max(v.abs())))
     }
 }
@@ -81,7 +81,7 @@ pub(super) fn beyond(r: &Reduction, q: &[f64], limit: f64) -> Option<(usize, f64
     let mut u = vec![0.0; r.t.nrows()];
     r.expand(q, &mut u);
     u.iter()
-        .position(|v| !(v.abs() <= limit))
+        .position(|v| v.is_nan() || v.abs() > limit)
         .map(|i| (i, u[i]))
 }
 
