@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="DualRotorCasing" guid="{0d84a44f-f26c-7a24-be8f-bf7d05c1cf7b}" description="Rub-impact dynamics of a dual-rotor aero-engine (LP and HP Timoshenko-beam rotors on bearings) with its casing: spool speeds and disc unbalances in; node, disc, bearing and rub responses out" generationTool="DualRotorCasing build.rs" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="DualRotorCasing" guid="{e0cef336-53ac-5be4-948c-3869f463d78c}" description="Rub-impact dynamics of a dual-rotor aero-engine (LP and HP Timoshenko-beam rotors on bearings) with its casing: spool speeds and disc unbalances in; node, disc, bearing and rub responses out" generationTool="DualRotorCasing build.rs" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="DualRotorCasing" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -261,7 +261,7 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- Index 47 -->
-    <ScalarVariable name="solver.modes" valueReference="209" description="reduced-order model: the number of fixed-interface modes of a Craig-Bampton model that keeps every disc&apos;s ux, uy, rz, the rub casing node&apos;s ux, uy and the bearings&apos; ends physical; 0 = the full model (default); more modes than the model&apos;s interior DOFs is an error; 24 reproduces the default geometry&apos;s Table 2 rub within 0.1 %" causality="parameter" variability="fixed">
+    <ScalarVariable name="solver.modes" valueReference="209" description="reduced-order model: the number of fixed-interface modes of a Craig-Bampton model that keeps every disc&apos;s ux, uy, rz, the rub casing node&apos;s ux, uy and the bearings&apos; ends physical; 0 = the full model (default); more modes than the model&apos;s interior DOFs is an error; 24 reproduces the default geometry&apos;s Table 2 rub within 0.11 %" causality="parameter" variability="fixed">
       <Integer min="0" max="200" start="0"/>
     </ScalarVariable>
     <!-- Index 48 -->
