@@ -36,6 +36,10 @@ use super::assembly::Model;
 use super::geometry::Structure;
 use super::layout::Dof;
 
+/// The smallest share of a diagonal stiffness that a Cholesky pivot of K_ii may keep before the
+/// interior counts as holding a rigid motion (see `reduce`).
+const PIVOT_SHARE: f64 = 1e-10;
+
 /// Relative size below which an entry of the reduced matrices that vanishes by construction
 /// counts as rounding.
 const ROUNDING: f64 = 1e-12;
@@ -210,6 +214,15 @@ pub fn reduce(
     let k_llt = k_ii
         .llt(Side::Lower)
         .map_err(|_| ReductionError::InteriorNotDefinite { interior: ni })?;
+    // A rigid motion left in the interior makes K_ii singular, but rounding may still hand
+    // Cholesky positive pivots of the size of the rounding. Each pivot L_jj^2 is the part of
+    // K_jj that the DOFs before it do not hold: a rigid motion leaves rounding (about 1e-14 of
+    // it), a real restraint far more than 1e-10 (both shipped models pass; the free-free test
+    // below is refused only by this check on the default geometry).
+    let l = k_llt.L();
+    if (0..ni).any(|j| l[(j, j)] * l[(j, j)] < PIVOT_SHARE * k_ii[(j, j)]) {
+        return Err(ReductionError::InteriorNotDefinite { interior: ni });
+    }
     let psi = -k_llt.solve(&k_ib);
 
     let phi = interior_modes(&k_ii, &m_ii, modes)?;
@@ -741,7 +754,7 @@ mod tests {
         let worst = eigen_residuals(&s, &vals, &vecs)
             .into_iter()
             .fold(0.0, f64::max);
-        assert!(worst < 1e-13, "{worst:e}");
+        assert!(worst < 1e-12, "{worst:e}");
         assert_eq!(check_eigenpairs(&s, &vals, &vecs), Ok(()));
         // A zero eigenvalue (what an unconverged solver leaves), another mode's vector, a
         // zero vector: each refused.

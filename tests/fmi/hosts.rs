@@ -205,13 +205,18 @@ fn re_setting_unchanged_inputs_before_every_step_changes_no_output_bit() {
 fn outputs_right_after_a_restored_state_equal_those_when_it_was_taken() {
     let f = Fmu::table2("restore");
     f.init(0.0, None);
-    run(&f, 1e-3, 60);
+    // On to the first 1 ms instant in contact after 50 ms (the rub is intermittent then).
+    let mut t = run(&f, 1e-3, 50);
+    while !f.get_bool("rub.contact") && t < 0.3 {
+        assert_eq!(f.step(t, 1e-3), Fmi2Status::Ok, "at {t}: {:?}", f.all());
+        t += 1e-3;
+    }
     assert!(f.get_bool("rub.contact"), "the state is in contact");
     let outputs = real_outputs();
     let taken = f.get_all(&outputs);
     let mut s = f.save();
     let bytes = f.serialize(s);
-    run_on(&f, 0.06, 10);
+    run_on(&f, t, 10);
     assert_eq!(f.restore(s), Fmi2Status::Ok);
     let restored = f.get_all(&outputs);
     assert!(
@@ -233,8 +238,8 @@ fn outputs_right_after_a_restored_state_equal_those_when_it_was_taken() {
     );
     assert!(g.get_bool("rub.contact"));
     // And both continue as the run did.
-    run_on(&f, 0.06, 10);
-    run_on(&g, 0.06, 10);
+    run_on(&f, t, 10);
+    run_on(&g, t, 10);
     let (a, b) = (f.get_all(&outputs), g.get_all(&outputs));
     assert!(bits(&a) == bits(&b), "{:?}", differing(&a, &b));
     assert_eq!(f.free_state(&mut s), Fmi2Status::Ok);
