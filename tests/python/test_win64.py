@@ -186,11 +186,14 @@ def test_wine_run_matches_linux(drivers, dll, unpacked, linux_rows, form):
     assert win[0] == linux_rows[0]
     assert len(win) == len(linux_rows)
     assert any(row[1] == "1" for row in win[1:]), "the 0.2 s include rub contact"
+    # Within 1e-9 of each output's largest magnitude over the run: the two C runtimes' libm
+    # round sin and cos differently, which an output passing near zero shows relative to itself.
+    scale = [max(abs(float(row[j])) for row in linux_rows[1:]) for j in range(2, len(win[0]))]
     for w, l in zip(win[1:], linux_rows[1:]):
         assert w[:2] == l[:2], (w[:2], l[:2])
-        for name, a, b in zip(win[0][2:], w[2:], l[2:]):
+        for name, a, b, s in zip(win[0][2:], w[2:], l[2:], scale):
             a, b = float(a), float(b)
-            assert abs(a - b) <= 1e-9 * max(abs(a), abs(b)), (l[0], name, a, b)
+            assert abs(a - b) <= 1e-9 * s, (l[0], name, a, b, s)
 
 
 def test_wine_run_fails_without_its_resources(drivers, dll, unpacked):
