@@ -14,7 +14,7 @@ pub const MAX_RUB_STIFFNESS: f64 = 1e10;
 /// (1e-8 s at the default step): time, the input ramps and the spool angles advance over it,
 /// and the mechanical state is held. Integrating it would divide the rounding of the
 /// displacements (`eps |u|`) by `beta h^2`, an acceleration error of `4 eps / (omega h)^2`
-/// relative (1e-4 at the Table 2 whirl, 51.7 Hz, and h = 1e-8 s), while holding the state
+/// relative (1e-4 at the Table 2 whirl, 53.0 Hz, and h = 1e-8 s), while holding the state
 /// leaves a motion of `omega H` undone (3e-6 relative there), as large as one internal
 /// step's own phase error `(omega h)^3 / 12` at the default step.
 pub const SHORT_STEP_FRACTION: f64 = 1e-4;
