@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="DualRotorCasing" guid="{e0cef336-53ac-5be4-948c-3869f463d78c}" description="Rub-impact dynamics of a dual-rotor aero-engine (LP and HP Timoshenko-beam rotors on bearings) with its casing: spool speeds and disc unbalances in; node, disc, bearing and rub responses out" generationTool="DualRotorCasing build.rs" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="DualRotorCasing" guid="{afcc240d-533a-bca1-27be-4b547efa1003}" description="Rub-impact dynamics of a dual-rotor aero-engine (LP and HP Timoshenko-beam rotors on bearings) with its casing: spool speeds and disc unbalances in; node, disc, bearing and rub responses out" generationTool="DualRotorCasing build.rs" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="DualRotorCasing" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -249,7 +249,7 @@
       <Real unit="s" min="0.0" max="0.01" start="1.9003575294554668e-5"/>
     </ScalarVariable>
     <!-- Index 44 -->
-    <ScalarVariable name="solver.step" valueReference="202" description="largest internal step of the implicit integrator (second order); at the default 1e-4 s the Table 2 case&apos;s steady rub statistics are within 0.77 % of a 4x finer step, a grazing impact&apos;s peak force from rest 35 % off: use 1e-5 s for impact peaks and transients (scripts/convergence.py)" causality="parameter" variability="fixed">
+    <ScalarVariable name="solver.step" valueReference="202" description="largest internal step of the implicit integrator (second order); at the default 1e-4 s the Table 2 case&apos;s steady rub statistics are within 0.81 % of a 4x finer step and its impact peaks from rest within 0.5 % of 1e-6 s (scripts/convergence.py)" causality="parameter" variability="fixed">
       <Real unit="s" displayUnit="ms" min="1e-6" max="0.01" start="0.0001"/>
     </ScalarVariable>
     <!-- Index 45 -->
@@ -261,7 +261,7 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- Index 47 -->
-    <ScalarVariable name="solver.modes" valueReference="209" description="reduced-order model: the number of fixed-interface modes of a Craig-Bampton model that keeps every disc&apos;s ux, uy, rz, the rub casing node&apos;s ux, uy and the bearings&apos; ends physical; 0 = the full model (default); more modes than the model&apos;s interior DOFs is an error; 24 reproduces the default geometry&apos;s Table 2 rub within 0.11 %" causality="parameter" variability="fixed">
+    <ScalarVariable name="solver.modes" valueReference="209" description="reduced-order model: the number of fixed-interface modes of a Craig-Bampton model that keeps every disc&apos;s ux, uy, rz, the rub casing node&apos;s ux, uy and the bearings&apos; ends physical; 0 = the full model (default); more modes than the model&apos;s interior DOFs is an error; 24 reproduces the default geometry&apos;s Table 2 rub within 0.015 %" causality="parameter" variability="fixed">
       <Integer min="0" max="200" start="0"/>
     </ScalarVariable>
     <!-- Index 48 -->

@@ -17,13 +17,13 @@ use faer::Mat;
 const MODES: usize = 24;
 
 /// The accuracy of MODES modes that the README and `solver.modes`'s description state, each the
-/// largest error these tests print, rounded up to the stated figure (measured: 1.02e-3 for the
-/// f2-f1 line, 1.52e-5, 2.89e-4 with rub): the Table 2 case's RMS normal force and disc-1 lines
-/// within 0.11 %, the frequencies below 200 Hz within 0.002 %, the run-up's peak whirl within
-/// 0.03 %.
-const TABLE2_WITHIN: f64 = 1.1e-3;
-const CAMPBELL_WITHIN: f64 = 2e-5;
-const RUN_UP_WITHIN: f64 = 3e-4;
+/// largest error these tests print on the default geometry, rounded up to the stated figure
+/// (measured: 1.20e-4 for the 2f1-f2 line, 3.66e-5 for the 196.5 Hz mode at 3000 rev/min,
+/// 4.75e-6 without rub): the Table 2 case's RMS normal force and disc-1 lines within 0.015 %,
+/// the frequencies below 200 Hz within 0.004 %, the run-up's peak whirl within 0.0005 %.
+const TABLE2_WITHIN: f64 = 1.5e-4;
+const CAMPBELL_WITHIN: f64 = 4e-5;
+const RUN_UP_WITHIN: f64 = 5e-6;
 
 /// LP speed of the Table 2 case (rad/s) and the speed ratio.
 const LP: f64 = 3000.0 * PI / 30.0;
@@ -85,7 +85,7 @@ fn table2(modes: usize) -> (f64, [f64; 5]) {
 const LINES: [&str; 5] = ["f1", "f2", "f2-f1", "2f1-f2", "f1+f2"];
 
 #[test]
-fn table2_case_within_the_documented_0_11_percent_of_the_full_model() {
+fn table2_case_within_the_documented_0_015_percent_of_the_full_model() {
     let (rms0, lines0) = table2(0);
     let (rms, lines) = table2(MODES);
     assert!(
@@ -204,7 +204,7 @@ fn run_up(modes: usize, rub: bool) -> (f64, f64) {
 }
 
 #[test]
-fn campbell_frequencies_below_200_hz_within_the_documented_0_002_percent() {
+fn campbell_frequencies_below_200_hz_within_the_documented_0_004_percent() {
     let model = default_model();
     for rpm in [0.0, 3000.0, 6000.0] {
         let (full, red) = campbell(&model, MODES, rpm);
@@ -215,23 +215,29 @@ fn campbell_frequencies_below_200_hz_within_the_documented_0_002_percent() {
             "{rpm} rev/min: full {full:?}, reduced {red:?}"
         );
         let mut worst: f64 = 0.0;
+        let mut worst_at = 0.0;
         for f in &full {
             let near = red.iter().fold(f64::INFINITY, |b, g| b.min((g - f).abs()));
-            worst = worst.max(near / f);
-            assert!(
-                near < CAMPBELL_WITHIN * f,
-                "{rpm} rev/min: {f} Hz, nearest reduced {near} Hz away ({red:?})"
-            );
+            if near / f > worst {
+                worst = near / f;
+                worst_at = *f;
+            }
         }
         eprintln!(
-            "{rpm} rev/min: {} frequencies below 200 Hz, worst relative error {worst:.2e}",
+            "{rpm} rev/min: {} frequencies below 200 Hz, worst relative error {worst:.2e} \
+             (at {worst_at:.3} Hz)",
             full.len()
+        );
+        assert!(
+            worst < CAMPBELL_WITHIN,
+            "{rpm} rev/min: the {worst_at} Hz mode's nearest reduced frequency is {worst:e} off \
+             ({red:?})"
         );
     }
 }
 
 #[test]
-fn run_up_through_the_first_critical_speed_within_the_documented_0_03_percent() {
+fn run_up_through_the_first_critical_speed_within_the_documented_0_0005_percent() {
     // Without rub the peak is the first critical speed; with it, the rub near 2900 rev/min.
     for rub in [false, true] {
         let (p0, at0) = run_up(0, rub);

@@ -141,7 +141,7 @@ pub struct Reduction {
 /// The bearings' ends are kept because their dampers are lumped: in the default geometry's
 /// Table 2 case (b1 carries 6000 N s/m), leaving them to the fixed-interface modes takes more
 /// than 100 of the 155 interior modes to bring the rub's spectrum lines within 0.5 % of the
-/// full model; with them on the boundary, 20 modes do (24 bring them within 0.11 %). The
+/// full model; with them on the boundary, 16 modes do (24 bring them within 0.015 %). The
 /// interior then falls apart into the structures' interiors, whose modes are found one
 /// structure at a time: each mode stays in its structure and the reduced matrices sparse.
 pub fn boundary_dofs(model: &Model) -> Vec<usize> {

@@ -29,5 +29,5 @@ pub const HHT_ALPHA_MIN: f64 = -1.0 / 3.0;
 pub const HHT_ALPHA_MAX: f64 = 0.0;
 
 /// Most fixed-interface modes of the reduced model (`solver.modes`); the default geometry has
-/// 141 interior DOFs, and 24 modes reproduce its Table 2 rub within 0.11 %.
+/// 141 interior DOFs, and 24 modes reproduce its Table 2 rub within 0.015 %.
 pub const MAX_MODES: usize = 200;

@@ -324,9 +324,8 @@ pub fn table(g: &Geometry, sizes: &Sizes) -> Vec<VarSpec> {
         Some("s"),
         Some("ms"),
         "largest internal step of the implicit integrator (second order); at the default 1e-4 \
-         s the Table 2 case's steady rub statistics are within 0.77 % of a 4x finer step, a \
-         grazing impact's peak force from rest 35 % off: use 1e-5 s for impact peaks and \
-         transients (scripts/convergence.py)",
+         s the Table 2 case's steady rub statistics are within 0.81 % of a 4x finer step and \
+         its impact peaks from rest within 0.5 % of 1e-6 s (scripts/convergence.py)",
     );
     b.param(
         "solver.hht_alpha",
@@ -360,7 +359,7 @@ pub fn table(g: &Geometry, sizes: &Sizes) -> Vec<VarSpec> {
         "reduced-order model: the number of fixed-interface modes of a Craig-Bampton model that \
          keeps every disc's ux, uy, rz, the rub casing node's ux, uy and the bearings' ends \
          physical; 0 = the full model (default); more modes than the model's interior DOFs is \
-         an error; 24 reproduces the default geometry's Table 2 rub within 0.11 %"
+         an error; 24 reproduces the default geometry's Table 2 rub within 0.015 %"
             .into(),
     );
     b.push(
