@@ -71,7 +71,7 @@ fn the_run_continues_after_a_step_too_short_to_integrate() {
     // step against 20 steps without it: the same trajectory, 9.4e-14 s later, so each output
     // within omega H of its range over the window, for the fastest oscillation the internal
     // step resolves, omega = pi / solver.step (2.9e-9; measured: 6.1e-10, casing.node[1].ay;
-    // 3e-11 at the 51.7 Hz whirl).
+    // 3e-11 at the 53.0 Hz whirl).
     let f = Fmu::table2("continues");
     f.init(0.0, None);
     let t = run(&f, 1e-4, 10_000);
