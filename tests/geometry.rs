@@ -415,9 +415,14 @@ fn a_casing_bore_that_does_not_enclose_the_rub_disc_is_refused() {
         } => assert_eq!((casing_node, bore_radius), (2, 0.145)),
         e => panic!("{e}"),
     }
-    // A larger clearance in the file's rub section widens the rub circle past the bore.
-    let m = message(edit_engine(|v| v["rub"]["clearance_m"] = 2e-4.into()));
+    // The rub law's bore R_d + c + e is the rub parameters': a larger clearance (as a sweep or
+    // a liner sets it) is not refused, a bore just below the disc's radius is.
+    edit_engine(|v| v["rub"]["clearance_m"] = 2e-3.into()).unwrap();
+    let m = message(edit_engine(|v| {
+        v["casing"]["elements"][0]["inner_diameter_m"] = (2.0 * 0.2330).into();
+    }));
     assert!(m.contains("does not enclose the rub disc"), "{m}");
+    assert!(m.contains("R_d = 0.2331 m"), "{m}");
     // The point-mass variant has no bore: removing it changes nothing; the beam casing that
     // every file carries is what is checked.
     edit_engine(|v| {

@@ -12,15 +12,18 @@
 //! and that material would touch the casing first. The file gives both (`rub.disc_radius_m` and
 //! the rub disc's `outer_radius_m`) and they must agree.
 //!
-//! The casing's bore at the rub node must enclose the rub circle R_d + c + e, the circle the
-//! rim reaches before it touches (c the clearance, e the casing offset's magnitude). The bore is
+//! The casing's bore at the rub node must enclose the rub disc: its radius may not be smaller
+//! than R_d. The rub law's own bore, the circle R_d + c + e that the rim reaches before it
+//! touches (c the clearance, e the casing offset's magnitude), is set by the rub parameters,
+//! which a user may tune before and during a run (a liner's thickness, a sweep over the
+//! clearance); the shipped files make the beam's bore equal to that circle. The bore is
 //! the inner radius of the beam casing's elements at that node (the smaller one where two
 //! elements of different bores meet). The `point_mass` casing variant has no bore; only the
 //! file's beam casing, which every file carries whichever variant a run selects, is checked.
 //!
 //! Every comparison allows a relative [`BOUND_TOLERANCE`], so that the equality cases (a thin
 //! disc with Ip = 2 Id exactly, a mass computed from its envelope, a bore equal to the rub
-//! circle) pass despite rounding.
+//! disc's radius) pass despite rounding.
 
 use std::fmt;
 
@@ -88,7 +91,7 @@ pub enum BoundsError {
         rub_radius: f64,
         outer_radius: f64,
     },
-    /// The beam casing's bore at `casing_node` is smaller than the rub circle R_d + c + e.
+    /// The beam casing's bore at `casing_node` is smaller than the rub disc's radius R_d.
     CasingBore {
         casing_node: usize,
         bore_radius: f64,
@@ -158,8 +161,9 @@ impl fmt::Display for BoundsError {
             } => write!(
                 f,
                 "the casing's bore at rub casing node {casing_node} (inner radius {bore_radius} m) \
-                 does not enclose the rub disc: it is smaller than the rub circle R_d + c + e = \
-                 {} m (R_d = {disc_radius} m, c = {clearance} m, e = {offset} m)",
+                 does not enclose the rub disc: it is smaller than the disc's outer radius R_d = \
+                 {disc_radius} m (the rub law's bore R_d + c + e = {} m, with c = {clearance} m \
+                 and e = {offset} m)",
                 disc_radius + clearance + offset
             ),
         }
@@ -230,8 +234,7 @@ pub fn check(g: &Geometry) -> Result<(), BoundsError> {
         return Ok(());
     };
     let offset = rub.casing_offset_x_m.hypot(rub.casing_offset_y_m);
-    let circle = rub.disc_radius_m + rub.clearance_m + offset;
-    if !within(circle, bore) {
+    if !within(rub.disc_radius_m, bore) {
         return Err(BoundsError::CasingBore {
             casing_node: rub.casing_node,
             bore_radius: bore,
